@@ -1,0 +1,21 @@
+# wetsim parameter-study pipeline: config -> cases -> case files -> datasets -> figures, tables.
+# Run from the repository root:  snakemake --cores 2
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/cases.smk"
+include: "workflow/rules/datasets.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/tables.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_outputs(),

@@ -1,0 +1,106 @@
+"""Command line: ``wetsim angles`` (analytic model) and ``wetsim solve`` (one case file).
+
+    wetsim angles --theta-y 0.96 --gamma-sv 1.0 --softness 1.0 --transmission normal [--k K] [--json]
+    wetsim solve CASE.yaml -o CASE.nc
+
+Out-of-range input exits with status 2 and a message naming the parameter
+and its allowed range.
+"""
+
+import argparse
+import json
+import sys
+
+import yaml
+
+from wetsim import __version__
+from wetsim.scene import ParameterError, case_from_mapping, check_number
+from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
+
+ANGLE_KEYS = ("theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n")
+
+
+def _number(text):
+    """A float that also reads 'inf' (the soft limit)."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+
+
+def _parser():
+    parser = argparse.ArgumentParser(prog="wetsim", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"wetsim {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    angles = commands.add_parser(
+        "angles", help="contact angles of the analytic wedge model (paper eqs. 3-8)")
+    angles.add_argument("--theta-y", type=_number, required=True, help="Young's angle, rad, in (0, pi)")
+    angles.add_argument("--gamma-sv", type=_number, default=1.0,
+                        help="solid-vapour tension / gamma, > 0, with gamma_SV > cos(theta_Y) (default 1)")
+    angles.add_argument("--softness", type=_number, required=True,
+                        help="gamma/(E a) in [0, inf]; 'inf' gives the soft limit")
+    angles.add_argument("--transmission", choices=TRANSMISSIONS, default="normal",
+                        help="force transmission model (default normal)")
+    angles.add_argument("--k", type=_number, default=FLAMANT_K,
+                        help=f"closure prefactor of eq. 4 (default 3/(2 pi) = {FLAMANT_K:.6f})")
+    angles.add_argument("--json", action="store_true", help="print one JSON object")
+
+    solve = commands.add_parser("solve", help="solve one case file (YAML) and write its netCDF")
+    solve.add_argument("case", help="case file (YAML), see wetsim.scene")
+    solve.add_argument("-o", "--output", required=True, help="netCDF file to write")
+    return parser
+
+
+def _angles(args):
+    for name, flag in (("theta_Y", "--theta-y"), ("gamma_SV", "--gamma-sv"),
+                       ("softness", "--softness"), ("closure_k", "--k")):
+        check_number(name, getattr(args, flag[2:].replace("-", "_")), flag)
+    case = case_from_mapping({
+        "model": "analytic", "theta_Y": args.theta_y, "gamma_SV": args.gamma_sv,
+        "substrate": {"kind": "elastic", "softness": args.softness,
+                      "transmission": args.transmission},
+        "closure_k": args.k,
+    }, where="wetsim angles")
+    from wetsim.wedge import solve
+
+    angles = solve(case.theta_Y, case.gamma_SV, case.softness, case.transmission, case.closure_k)
+    values = angles.as_dict()
+    if args.json:
+        print(json.dumps({key: values[key] for key in ANGLE_KEYS}))
+    else:
+        for key in ANGLE_KEYS:
+            unit = "rad" if key.startswith("theta") else "gamma"
+            print(f"{key:9s} {values[key]: .10f} {unit}")
+
+
+def _solve(args):
+    from wetsim import io, solver
+
+    try:
+        with open(args.case) as handle:
+            mapping = yaml.safe_load(handle)
+    except (OSError, yaml.YAMLError) as error:
+        raise ParameterError(f"cannot read case file {args.case}: {error}") from None
+    case = case_from_mapping(mapping if mapping is not None else {}, where=args.case)
+    result = solver.solve_case(case)
+    io.write_case(result, args.output)
+    status = "converged" if result.converged else "NOT CONVERGED"
+    print(f"{case.case_id()}: {status}, residual {result.residual:.3g}, "
+          f"{result.iterations} iterations, {result.wall_time:.3g} s -> {args.output}")
+    return 0 if result.converged else 1
+
+
+def main(argv=None):
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "angles":
+            return _angles(args) or 0
+        return _solve(args)
+    except ParameterError as error:
+        print(f"wetsim: error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,158 @@
+"""Case files (netCDF, one per case) and study datasets (xarray).
+
+Contract of a case file (later solvers extend it, never break it):
+
+* the case parameters are length-1 dimension coordinates: ``model``,
+  ``transmission``, ``theta_Y``, ``gamma_SV``, ``softness``, ``h_over_a``,
+  ``substrate_angle``;
+* scalar results live on those dimensions: ``theta_L``, ``theta_S``,
+  ``theta_SL``, ``theta_SV`` (rad), forces, and the diagnostics
+  ``converged`` (0/1), ``residual``, ``iterations``, ``wall_time`` (s);
+* profiles (later solvers) have their own dimension and are not part of
+  the study dataset;
+* global attributes: ``Conventions``, ``source`` (with the wetsim version),
+  ``history``, ``case`` (the case as JSON), ``resolution``, the numba
+  environment;
+* every variable has ``units`` and ``long_name``;
+* files are written to a temporary name and renamed, so a killed job never
+  leaves a file that looks complete.
+
+A study dataset is the explicit ``xarray.combine_by_coords`` of its case
+files: dimensions are the swept parameters and the model.
+"""
+
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import wetsim
+from wetsim._jit import numba_environment
+
+CONVENTIONS = "CF-1.10"
+SOURCE = f"wetsim {wetsim.__version__}"
+PARAMETER_DIMS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h_over_a",
+                  "substrate_angle")
+
+#: name -> (units, long_name) of every coordinate and variable wetsim writes.
+METADATA = {
+    "model": ("1", "model: analytic wedge model (eqs. 3-8)"),
+    "transmission": ("1", "force transmission in the solid surface layer (none: rigid)"),
+    "theta_Y": ("rad", "Young's angle"),
+    "gamma_SV": ("1", "solid-vapour tension / liquid-vapour tension"),
+    "softness": ("1", "elasto-capillary number gamma/(E a)"),
+    "h_over_a": ("1", "elastic layer thickness / a (inf: half-space)"),
+    "substrate_angle": ("rad", "opening angle of the undeformed solid (pi: flat)"),
+    "theta_L": ("rad", "liquid angle, far-field liquid-vapour direction to the wet solid"),
+    "theta_S": ("rad", "solid angle between the wet and the dry solid faces"),
+    "theta_SL": ("rad", "inclination of the wet solid face against the undeformed surface"),
+    "theta_SV": ("rad", "inclination of the dry solid face against the undeformed surface"),
+    "f_z": ("1", "vertical force on the solid corner / gamma (eq. 7 or 8)"),
+    "f_t": ("1", "tangential force of the liquid on the solid corner / gamma (eq. 5)"),
+    "f_n": ("1", "normal force of the liquid on the solid corner / gamma (eq. 6)"),
+    "closure_k": ("1", "prefactor k of the closure eq. 4"),
+    "converged": ("1", "1 if the solver met its tolerance, else 0"),
+    "residual": ("1", "final residual of the solver"),
+    "iterations": ("1", "solver iterations"),
+    "wall_time": ("s", "wall time of the solve"),
+}
+DIAGNOSTICS = ("converged", "residual", "iterations", "wall_time")
+
+
+def case_dataset(result):
+    """The :class:`xarray.Dataset` of one solved case (see the module contract)."""
+    case = result.case
+    coords = {name: [value] for name, value in case.coordinates().items()}
+    scalars = dict(result.values)
+    scalars.update(converged=int(result.converged), residual=result.residual,
+                   iterations=result.iterations, wall_time=result.wall_time)
+    shape = (1,) * len(PARAMETER_DIMS)
+    data_vars = {}
+    for name, value in scalars.items():
+        dtype = np.int32 if name in ("converged", "iterations") else np.float64
+        data_vars[name] = (PARAMETER_DIMS, np.full(shape, value, dtype=dtype))
+    for name, (dim, values) in result.profiles.items():
+        data_vars[name] = (dim, np.asarray(values, dtype=float))
+    ds = xr.Dataset(data_vars, coords=coords)
+    for name in ds.variables:
+        units, long_name = METADATA[name]
+        ds[name].attrs.update(units=units, long_name=long_name)
+    ds.attrs = {
+        "Conventions": CONVENTIONS,
+        "title": "wetsim case",
+        "source": SOURCE,
+        "history": f"{SOURCE}: solved case {case.case_id()}",
+        "case_id": case.case_id(),
+        "case": json.dumps(case.to_mapping()),
+        "resolution": result.resolution,
+        **numba_environment(),
+    }
+    return ds
+
+
+def write_atomic(ds, path):
+    """Write ``ds`` to ``path`` via a temporary file in the same folder, then rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(handle)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_case(result, path):
+    """Write one solved case to ``path`` (netCDF, atomically)."""
+    write_atomic(case_dataset(result), path)
+
+
+def open_case(path):
+    """Open one case file (loaded into memory, file closed)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
+
+
+def scalar_part(ds):
+    """The variables of a case that live on the parameter dimensions only."""
+    keep = [name for name, var in ds.data_vars.items() if set(var.dims) <= set(PARAMETER_DIMS)]
+    # Text coordinates as objects: fixed-width numpy strings would be cut to
+    # the width of the first case when cases are combined.
+    text = {name: ds[name].astype(object) for name in ("model", "transmission")}
+    return ds[keep].assign_coords(text)
+
+
+def combine_cases(paths, study):
+    """Study dataset: the explicit combination of the scalar part of every case file.
+
+    Raises ValueError if the cases do not tile the grid, so that no value of
+    the dataset is a silent fill: each entry is a solved case.
+    """
+    parts = [scalar_part(open_case(p)) for p in sorted(paths)]
+    ds = xr.combine_by_coords(parts, compat="no_conflicts", join="outer",
+                              combine_attrs="drop_conflicts", data_vars="all", coords="different")
+    expected = math.prod(ds.sizes[d] for d in PARAMETER_DIMS)
+    if expected != len(parts):
+        raise ValueError(f"study {study!r}: {len(parts)} cases do not fill the "
+                         f"{dict(ds.sizes)} grid; every combination must be a case")
+    ds.attrs.update(
+        title=f"wetsim study {study}",
+        history=f"{SOURCE}: combined {len(parts)} case files",
+        study=study,
+    )
+    return ds
+
+
+def write_study(paths, study, path):
+    write_atomic(combine_cases(paths, study), path)
+
+
+def open_study(path):
+    """Open a study dataset written by the pipeline."""
+    return open_case(path)

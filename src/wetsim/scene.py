@@ -1,0 +1,228 @@
+"""What one case asks for: the liquid, the substrate and its effects, the model.
+
+A case is the unit of work of the pipeline and of ``wetsim solve``.  It is
+written as a mapping (YAML or JSON)::
+
+    model: analytic            # analytic (paper eqs. 3-8)
+    theta_Y: 0.96              # Young's angle, rad, in (0, pi)
+    gamma_SV: 1.0              # solid-vapour tension / gamma, > 0
+    substrate:                 # the effects the scene calls for
+      kind: elastic            # rigid | elastic
+      softness: 1.0            # gamma/(E a), in [0, inf]; 0 = rigid
+      h_over_a: 1000           # layer thickness / a, in (1, inf]; inf = half-space
+      transmission: normal     # normal | vectorial
+    measure_distance: 1.0      # arclength (units of a) of the chords that define the angles
+    closure_k: 0.477           # prefactor of the closure eq. 4 (analytic model)
+
+A rigid substrate is ``{kind: rigid, theta_S: <wedge angle, default pi>}``.
+Every value is checked here, once, with a message that names the key and
+its allowed range; the CLI, the pipeline and the solvers share this check.
+"""
+
+import math
+from dataclasses import asdict, dataclass, field
+
+from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
+
+MODELS = ("analytic",)
+SUBSTRATES = ("rigid", "elastic")
+
+
+class ParameterError(ValueError):
+    """A case or config value outside its allowed range, or an unknown key."""
+
+
+@dataclass(frozen=True)
+class Range:
+    """An interval of allowed values, printed as in mathematics."""
+
+    low: float
+    high: float
+    low_open: bool
+    high_open: bool
+    meaning: str
+
+    def __contains__(self, value):
+        above = value > self.low if self.low_open else value >= self.low
+        below = value < self.high if self.high_open else value <= self.high
+        return above and below
+
+    def __str__(self):
+        def show(v):
+            if v == math.pi:
+                return "pi"
+            return "inf" if math.isinf(v) else f"{v:g}"
+
+        return (("(" if self.low_open else "[") + f"{show(self.low)}, {show(self.high)}"
+                + (")" if self.high_open else "]"))
+
+
+RANGES = {
+    "theta_Y": Range(0.0, math.pi, True, True, "Young's angle, rad"),
+    "gamma_SV": Range(0.0, math.inf, True, True, "solid-vapour tension / gamma"),
+    "softness": Range(0.0, math.inf, False, False, "elasto-capillary number gamma/(E a)"),
+    "h_over_a": Range(1.0, math.inf, True, False, "elastic layer thickness / a (inf = half-space)"),
+    "theta_S": Range(0.0, math.pi, True, False, "opening angle of the rigid solid wedge, rad"),
+    "measure_distance": Range(0.0, math.inf, True, True, "chord arclength for the angles, units of a"),
+    "closure_k": Range(0.0, math.inf, True, True, "prefactor k of the closure eq. 4"),
+}
+
+
+def check_number(name, value, where):
+    """Return ``value`` as a float, or raise ParameterError naming ``where``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(f"{where}: expected a number, got {value!r}")
+    value = float(value)
+    allowed = RANGES[name]
+    if math.isnan(value) or value not in allowed:
+        raise ParameterError(
+            f"{where} = {value:g} is outside the allowed range {allowed} ({allowed.meaning})"
+        )
+    return value
+
+
+def check_choice(value, choices, where):
+    if value not in choices:
+        raise ParameterError(f"{where} = {value!r} is not one of {', '.join(choices)}")
+    return value
+
+
+def check_keys(mapping, allowed, where):
+    if not isinstance(mapping, dict):
+        raise ParameterError(f"{where}: expected a mapping, got {mapping!r}")
+    unknown = sorted(set(mapping) - set(allowed))
+    if unknown:
+        raise ParameterError(
+            f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})"
+        )
+
+
+@dataclass(frozen=True)
+class Rigid:
+    """A rigid solid: a wedge of opening angle theta_S (pi = flat)."""
+
+    theta_S: float = math.pi
+    kind: str = field(default="rigid", init=False)
+
+
+@dataclass(frozen=True)
+class Elastic:
+    """An incompressible elastic layer of thickness h on a rigid base (h = inf: half-space)."""
+
+    softness: float
+    h_over_a: float = math.inf
+    transmission: str = "normal"
+    kind: str = field(default="elastic", init=False)
+
+
+@dataclass(frozen=True)
+class Case:
+    """One fully specified, validated case."""
+
+    theta_Y: float
+    gamma_SV: float
+    substrate: Rigid | Elastic
+    model: str = "analytic"
+    measure_distance: float = 1.0
+    closure_k: float = FLAMANT_K
+
+    @property
+    def gamma_SL(self):
+        """Solid-liquid tension / gamma, from Young's law."""
+        return self.gamma_SV - math.cos(self.theta_Y)
+
+    @property
+    def softness(self):
+        return self.substrate.softness if self.substrate.kind == "elastic" else 0.0
+
+    @property
+    def h_over_a(self):
+        return self.substrate.h_over_a if self.substrate.kind == "elastic" else math.inf
+
+    @property
+    def transmission(self):
+        return self.substrate.transmission if self.substrate.kind == "elastic" else "none"
+
+    @property
+    def substrate_angle(self):
+        """Opening angle of the undeformed solid (pi: flat)."""
+        return self.substrate.theta_S if self.substrate.kind == "rigid" else math.pi
+
+    def coordinates(self):
+        """The case-file coordinates (the parameters that a study can sweep)."""
+        return {
+            "model": self.model,
+            "transmission": self.transmission,
+            "theta_Y": self.theta_Y,
+            "gamma_SV": self.gamma_SV,
+            "softness": self.softness,
+            "h_over_a": self.h_over_a,
+            "substrate_angle": self.substrate_angle,
+        }
+
+    def to_mapping(self):
+        """Plain mapping that :func:`case_from_mapping` reads back to an equal case."""
+        mapping = asdict(self)
+        return mapping
+
+    def case_id(self):
+        """Stable, readable file stem, e.g. ``analytic_elastic-normal_tY0.96_gSV1_s0.01_h1000``."""
+        if self.substrate.kind == "rigid":
+            substrate = f"rigid_tS{format_value(self.substrate_angle)}"
+        else:
+            substrate = (f"elastic-{self.transmission}_s{format_value(self.softness)}"
+                         f"_h{format_value(self.h_over_a)}")
+        return (f"{self.model}_tY{format_value(self.theta_Y)}_gSV{format_value(self.gamma_SV)}"
+                f"_{substrate}")
+
+
+def format_value(value):
+    """Short stable text of a parameter value for case ids (6 significant digits)."""
+    return "inf" if math.isinf(value) else f"{value:.6g}"
+
+
+def substrate_from_mapping(mapping, where):
+    check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission"}, where)
+    kind = check_choice(mapping.get("kind"), SUBSTRATES, f"{where}.kind")
+    if kind == "rigid":
+        check_keys(mapping, {"kind", "theta_S"}, where)
+        return Rigid(check_number("theta_S", mapping.get("theta_S", math.pi), f"{where}.theta_S"))
+    check_keys(mapping, {"kind", "softness", "h_over_a", "transmission"}, where)
+    if "softness" not in mapping:
+        raise ParameterError(f"{where}.softness is required for an elastic substrate")
+    return Elastic(
+        softness=check_number("softness", mapping["softness"], f"{where}.softness"),
+        h_over_a=check_number("h_over_a", mapping.get("h_over_a", math.inf), f"{where}.h_over_a"),
+        transmission=check_choice(mapping.get("transmission", "normal"), TRANSMISSIONS,
+                                  f"{where}.transmission"),
+    )
+
+
+def case_from_mapping(mapping, where="case"):
+    """Validate a case mapping and return a :class:`Case`.
+
+    Raises ParameterError with the key path (``where.key``) and the allowed
+    range for any missing, unknown or out-of-range value, and when
+    gamma_SL = gamma_SV - cos theta_Y is not positive.
+    """
+    check_keys(mapping, {"model", "theta_Y", "gamma_SV", "substrate", "measure_distance",
+                         "closure_k"}, where)
+    for key in ("theta_Y", "gamma_SV", "substrate"):
+        if key not in mapping:
+            raise ParameterError(f"{where}.{key} is required")
+    case = Case(
+        theta_Y=check_number("theta_Y", mapping["theta_Y"], f"{where}.theta_Y"),
+        gamma_SV=check_number("gamma_SV", mapping["gamma_SV"], f"{where}.gamma_SV"),
+        substrate=substrate_from_mapping(mapping["substrate"], f"{where}.substrate"),
+        model=check_choice(mapping.get("model", "analytic"), MODELS, f"{where}.model"),
+        measure_distance=check_number("measure_distance", mapping.get("measure_distance", 1.0),
+                                      f"{where}.measure_distance"),
+        closure_k=check_number("closure_k", mapping.get("closure_k", FLAMANT_K),
+                               f"{where}.closure_k"),
+    )
+    if case.gamma_SL <= 0.0:
+        raise ParameterError(
+            f"{where}: gamma_SL = gamma_SV - cos(theta_Y) = {case.gamma_SL:g} must be > 0 "
+            f"(raise {where}.gamma_SV above cos(theta_Y) = {math.cos(case.theta_Y):g})"
+        )
+    return case

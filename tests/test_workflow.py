@@ -1,0 +1,132 @@
+"""The Snakemake pipeline end to end on a tiny study, in a temporary folder.
+
+Checks what the dataset, the figures and the table contain, that a second
+run does nothing, that one new grid value reruns only its case and what
+depends on it, and that a bad config stops the run naming the key.
+"""
+
+import math
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from wetsim import io, wedge
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+TINY = {
+    "studies": {
+        "fig2": {"models": ["analytic"], "theta_Y": [0.96], "gamma_SV": [1.0],
+                 "substrate": {"kind": "rigid", "theta_S": [2.0, 2.5, math.pi]}},
+        "fig4": {"models": ["analytic"], "theta_Y": [0.96], "gamma_SV": [1.0],
+                 "substrate": {"kind": "elastic", "softness": {"logspace": [-2, 3, 3]},
+                               "h_over_a": [1000], "transmission": ["normal", "vectorial"]}},
+    },
+    "figures": {"fig2_liquid_vs_solid_angle": {"study": "fig2"},
+                "fig4_angles_vs_softness": {"study": "fig4"}},
+    "tables": {"limits": {"study": "fig4"}},
+}
+
+
+def snakemake(workdir, *args):
+    return subprocess.run([*SNAKEMAKE, "--cores", "2", *args], cwd=workdir,
+                          capture_output=True, text=True)
+
+
+def planned_jobs(workdir):
+    """Rule -> number of jobs a dry run plans ({} when it has nothing to do)."""
+    proc = snakemake(workdir, "--dry-run", "--quiet", "rules")
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-3000:]
+    if "Nothing to be done" in text:
+        return {}
+    stats = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2))
+            for m in re.finditer(r"^(\w+)\s+(\d+)$", stats, re.MULTILINE) if m.group(1) != "all"}
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    work = tmp_path_factory.mktemp("study")
+    shutil.copy(ROOT / "Snakefile", work / "Snakefile")
+    shutil.copytree(ROOT / "workflow", work / "workflow")
+    (work / "config").mkdir()
+    (work / "config" / "config.yaml").write_text(yaml.safe_dump(TINY))
+    proc = snakemake(work)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return work
+
+
+def test_dataset_holds_every_case_on_the_swept_dimensions(workdir):
+    ds = io.open_study(workdir / "results" / "datasets" / "fig4.nc")
+    assert ds.sizes["softness"] == 3 and ds.sizes["transmission"] == 2
+    assert list(ds.softness.values) == pytest.approx([1e-2, 10 ** 0.5, 1e3])
+    assert set(ds.transmission.values) == {"normal", "vectorial"}
+    assert (ds.converged == 1).all()
+    for name in ("theta_L", "theta_S", "theta_SL", "theta_SV", "converged", "wall_time"):
+        assert "units" in ds[name].attrs and "long_name" in ds[name].attrs
+    assert ds.attrs["source"].startswith("wetsim ")
+    soft = ds.sel(transmission="normal", softness=1e3).squeeze()
+    expected = wedge.solve(0.96, 1.0, 1e3, "normal")
+    assert float(soft.theta_L) == pytest.approx(expected.theta_L, abs=1e-12)
+
+
+def test_case_file_follows_the_contract(workdir):
+    case = io.open_case(next((workdir / "results" / "cases").glob("*rigid_tS2.5.nc")))
+    for coord in ("theta_Y", "gamma_SV", "softness", "h_over_a", "transmission", "model"):
+        assert case.sizes[coord] == 1
+    assert float(case.theta_L.squeeze()) == pytest.approx(float(wedge.liquid_angle(2.5, 0.96)),
+                                                         abs=1e-12)
+    for attr in ("Conventions", "source", "history"):
+        assert attr in case.attrs
+
+
+def test_figures_and_table_are_written(workdir):
+    for name in ("fig2_liquid_vs_solid_angle", "fig4_angles_vs_softness"):
+        for suffix in (".pdf", ".png"):
+            path = workdir / "results" / "figures" / f"{name}{suffix}"
+            assert path.stat().st_size > 10_000
+    table = (workdir / "results" / "tables" / "limits.csv").read_text().splitlines()
+    header = table[0].split(",")
+    rows = [dict(zip(header, line.split(","))) for line in table[1:]]
+    limits = {(r["transmission"], r["limit"]) for r in rows}
+    assert ("normal", "Young") in limits and ("normal", "Neumann") in limits
+    assert ("vectorial", "Young") in limits
+    neumann = next(r for r in rows if r["limit"] == "Neumann")
+    assert float(neumann["theta_L_limit"]) == pytest.approx(1.785686, abs=1e-6)
+    assert abs(float(neumann["delta_theta_L"])) < 1e-2
+    assert (workdir / "results" / "tables" / "limits.md").read_text().startswith("| model")
+
+
+def test_second_run_does_nothing(workdir):
+    assert planned_jobs(workdir) == {}
+
+
+def test_new_grid_value_reruns_only_what_depends_on_it(workdir):
+    config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+    config["studies"]["fig2"]["substrate"]["theta_S"].append(1.8)
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
+    jobs = planned_jobs(workdir)
+    assert jobs.get("solve_case") == 1
+    assert jobs.get("study_dataset") == 1
+    assert jobs.get("figure") == 1 and "table" not in jobs
+
+
+def test_bad_config_stops_the_run_naming_the_key(tmp_path):
+    shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
+    shutil.copytree(ROOT / "workflow", tmp_path / "workflow")
+    (tmp_path / "config").mkdir()
+    bad = yaml.safe_load(yaml.safe_dump(TINY))
+    bad["studies"]["fig4"]["substrate"]["softness"] = [-1.0]
+    (tmp_path / "config" / "config.yaml").write_text(yaml.safe_dump(bad))
+    proc = snakemake(tmp_path, "--dry-run")
+    assert proc.returncode != 0
+    assert "studies.fig4" in proc.stderr + proc.stdout
+    assert "softness" in proc.stderr + proc.stdout
+    assert not (tmp_path / "results").exists()

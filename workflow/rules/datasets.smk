@@ -1,0 +1,14 @@
+# Aggregate the case files of a study into one xarray dataset.
+
+
+rule study_dataset:
+    input:
+        lambda wildcards: case_files(wildcards.study),
+    output:
+        "results/datasets/{study}.nc",
+    params:
+        study=lambda wildcards: wildcards.study,
+    log:
+        "results/logs/datasets/{study}.log",
+    script:
+        "../scripts/study_dataset.py"
