@@ -6,13 +6,14 @@
 
 studies:
   fig2:
-    description: liquid angle selected by a rigid solid wedge (Fig. 2)
-    models: [analytic]
+    description: liquid angle selected by a rigid solid wedge, eq. 3 and DFT (Fig. 2)
+    models: [analytic, dft]
     theta_Y: [0.96]
     gamma_SV: [1.0]
+    resolution: default
     substrate:
       kind: rigid
-      theta_S: {linspace: [1.2, 3.141592653589793, 41]}
+      theta_S: {linspace: [1.6, 3.141592653589793, 21]}
   fig4:
     description: contact angles from Young to Neumann against softness (Fig. 4)
     models: [analytic]
@@ -30,3 +31,4 @@ figures:
 
 tables:
   limits: {study: fig4}
+  fig2_dft_vs_eq3: {study: fig2}

@@ -6,10 +6,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from wetsim import wedge
 from wetsim.cli import main
+from wetsim.io import open_case
 
 KEYS = {"theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n"}
 
@@ -73,3 +75,49 @@ def test_console_script_is_installed():
     script = Path(sys.executable).parent / "wetsim"  # installed beside this interpreter
     proc = subprocess.run([str(script), "--version"], capture_output=True, text=True)
     assert proc.returncode == 0 and "wetsim" in proc.stdout
+
+
+def write_case(tmp_path, text):
+    path = tmp_path / "case.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_solve_reproduces_young_from_the_numerics(tmp_path):
+    case = write_case(tmp_path, "model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\n"
+                                "substrate: {kind: rigid}\nresolution: default\n")
+    out = tmp_path / "case.nc"
+    assert main(["solve", str(case), "-o", str(out)]) == 0
+    ds = open_case(out).squeeze()
+    assert int(ds.converged) == 1 and float(ds.residual) < 1e-10
+    assert float(ds.theta_L) == pytest.approx(0.96, abs=1e-3)
+    assert float(ds.theta_S) == pytest.approx(math.pi, abs=1e-12)
+    assert float(ds.f_z) == pytest.approx(math.sin(0.96), abs=1e-4)
+    for name in ("lv", "wet", "dry"):
+        x, z = ds[f"{name}_x"].values, ds[f"{name}_z"].values
+        assert x[0] == 0.0 and z[0] == 0.0 and len(x) >= 2  # polylines start at the line
+        assert ds[f"{name}_x"].attrs["units"] == "a"
+    assert ds.lv_z.values[-1] > 0 and ds.wet_x.values[-1] < 0 < ds.dry_x.values[-1]
+    for name in ("theta_micro", "residual", "iterations", "wall_time", "theta_L_error"):
+        assert np.isfinite(float(ds[name]))
+    assert "nodes" in ds.attrs["resolution"]
+
+
+@pytest.mark.parametrize("text, words", [
+    ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid, theta_S: 4}\n",
+     ["substrate.theta_S", "(0, pi]"]),
+    ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid}\nresolution: ultra\n",
+     ["resolution", "coarse, default, fine"]),
+    ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid}\n"
+     "resolution: {growth_ratio: 3}\n", ["resolution.growth_ratio", "[1, 2]"]),
+    ("model: dft\ntheta_Y: 0.96\nsubstrate: {kind: rigid}\n", ["gamma_SV", "required"]),
+    ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1\nsubstrat: {kind: rigid}\n", ["substrat"]),
+    ("theta_Y: [unclosed\n", ["cannot read"]),
+])
+def test_bad_case_files_name_the_key(tmp_path, capsys, text, words):
+    out = tmp_path / "case.nc"
+    assert main(["solve", str(write_case(tmp_path, text)), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    for word in words:
+        assert word in err
+    assert not out.exists()

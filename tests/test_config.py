@@ -95,3 +95,20 @@ def test_case_requires_its_keys():
         case_from_mapping({"theta_Y": 1.0, "gamma_SV": 1.0})
     with pytest.raises(ParameterError, match="unknown key 'thetaY'"):
         case_from_mapping({"thetaY": 1.0, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}})
+
+
+def test_dft_on_an_elastic_substrate_is_refused_until_it_exists():
+    config = _edit(("studies", "fig4", "models"), ["analytic", "dft"])
+    with pytest.raises(ParameterError, match="model = 'dft' solves rigid substrates"):
+        check(config)
+
+
+@pytest.mark.parametrize("resolution, words", [
+    ({"spacing_at_line": -0.1}, ["resolution.spacing_at_line", "(0, 1]"]),
+    ({"extent": 5.0}, ["resolution.extent", "[10, 1e8]"]),
+])
+def test_bad_resolution_names_the_key(resolution, words):
+    with pytest.raises(ParameterError) as error:
+        check(_edit(("studies", "fig2", "resolution"), resolution))
+    for word in words:
+        assert word in str(error.value)

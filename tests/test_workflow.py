@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -22,7 +23,8 @@ SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 TINY = {
     "studies": {
-        "fig2": {"models": ["analytic"], "theta_Y": [0.96], "gamma_SV": [1.0],
+        "fig2": {"models": ["analytic", "dft"], "theta_Y": [0.96], "gamma_SV": [1.0],
+                 "resolution": "coarse",
                  "substrate": {"kind": "rigid", "theta_S": [2.0, 2.5, math.pi]}},
         "fig4": {"models": ["analytic"], "theta_Y": [0.96], "gamma_SV": [1.0],
                  "substrate": {"kind": "elastic", "softness": {"logspace": [-2, 3, 3]},
@@ -30,7 +32,7 @@ TINY = {
     },
     "figures": {"fig2_liquid_vs_solid_angle": {"study": "fig2"},
                 "fig4_angles_vs_softness": {"study": "fig4"}},
-    "tables": {"limits": {"study": "fig4"}},
+    "tables": {"limits": {"study": "fig4"}, "fig2_dft_vs_eq3": {"study": "fig2"}},
 }
 
 
@@ -77,8 +79,16 @@ def test_dataset_holds_every_case_on_the_swept_dimensions(workdir):
     assert float(soft.theta_L) == pytest.approx(expected.theta_L, abs=1e-12)
 
 
+def test_study_with_two_models_marks_what_a_model_does_not_define(workdir):
+    ds = io.open_study(workdir / "results" / "datasets" / "fig2.nc")
+    assert set(ds.model.values) == {"analytic", "dft"}
+    assert "not defined by model analytic" in ds.theta_micro.attrs["comment"]
+    assert np.isfinite(ds.theta_micro.sel(model="dft")).all()
+    assert (ds.converged == 1).all()
+
+
 def test_case_file_follows_the_contract(workdir):
-    case = io.open_case(next((workdir / "results" / "cases").glob("*rigid_tS2.5.nc")))
+    case = io.open_case(next((workdir / "results" / "cases").glob("analytic*rigid_tS2.5.nc")))
     for coord in ("theta_Y", "gamma_SV", "softness", "h_over_a", "transmission", "model"):
         assert case.sizes[coord] == 1
     assert float(case.theta_L.squeeze()) == pytest.approx(float(wedge.liquid_angle(2.5, 0.96)),
@@ -102,6 +112,14 @@ def test_figures_and_table_are_written(workdir):
     assert float(neumann["theta_L_limit"]) == pytest.approx(1.785686, abs=1e-6)
     assert abs(float(neumann["delta_theta_L"])) < 1e-2
     assert (workdir / "results" / "tables" / "limits.md").read_text().startswith("| model")
+    fig2 = (workdir / "results" / "tables" / "fig2_dft_vs_eq3.csv").read_text().splitlines()
+    header = fig2[0].split(",")
+    rows = [dict(zip(header, line.split(","))) for line in fig2[1:]]
+    assert len(rows) == 3 and all(r["converged"] == "1" for r in rows)
+    flat = next(r for r in rows if float(r["theta_S"]) == pytest.approx(math.pi))
+    assert float(flat["theta_L_dft"]) == pytest.approx(0.96, abs=5e-3)  # Young, coarse nodes
+    wedge_row = next(r for r in rows if float(r["theta_S"]) == 2.5)
+    assert float(wedge_row["delta_theta_L"]) < -0.03  # the DFT lies below eq. 3
 
 
 def test_second_run_does_nothing(workdir):
@@ -113,9 +131,10 @@ def test_new_grid_value_reruns_only_what_depends_on_it(workdir):
     config["studies"]["fig2"]["substrate"]["theta_S"].append(1.8)
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     jobs = planned_jobs(workdir)
-    assert jobs.get("solve_case") == 1
+    assert jobs.get("solve_case") == 2  # the new wedge angle, for each of the two models
     assert jobs.get("study_dataset") == 1
-    assert jobs.get("figure") == 1 and "table" not in jobs
+    assert jobs.get("figure") == 1 and jobs.get("table") == 1  # fig2 and its table only
+    assert "numba_cache" not in jobs
 
 
 def test_bad_config_stops_the_run_naming_the_key(tmp_path):

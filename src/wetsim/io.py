@@ -40,7 +40,7 @@ PARAMETER_DIMS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h
 
 #: name -> (units, long_name) of every coordinate and variable wetsim writes.
 METADATA = {
-    "model": ("1", "model: analytic wedge model (eqs. 3-8)"),
+    "model": ("1", "model: analytic wedge model (eqs. 3-8) or dft (sharp-kink DFT numerics)"),
     "transmission": ("1", "force transmission in the solid surface layer (none: rigid)"),
     "theta_Y": ("rad", "Young's angle"),
     "gamma_SV": ("1", "solid-vapour tension / liquid-vapour tension"),
@@ -51,7 +51,22 @@ METADATA = {
     "theta_S": ("rad", "solid angle between the wet and the dry solid faces"),
     "theta_SL": ("rad", "inclination of the wet solid face against the undeformed surface"),
     "theta_SV": ("rad", "inclination of the dry solid face against the undeformed surface"),
-    "f_z": ("1", "vertical force on the solid corner / gamma (eq. 7 or 8)"),
+    "f_z": ("1", "net vertical capillary force on the solid / gamma (analytic: eq. 7 or 8)"),
+    "f_x": ("1", "net horizontal capillary force on the solid / gamma (dft)"),
+    "theta_micro": ("rad", "microscopic liquid angle at the contact line (first interface segment)"),
+    "theta_L_error": ("rad", "estimated discretisation error of theta_L (Richardson, order 2)"),
+    "measure_distance": ("a", "arclength of the chords that define the angles"),
+    "n_nodes": ("1", "nodes of the liquid-vapour interface"),
+    "spacing_at_line": ("a", "node spacing at the contact line"),
+    "growth_ratio": ("1", "ratio of consecutive node spacings beyond the core"),
+    "extent": ("a", "arclength of the last node of each interface"),
+    "tolerance": ("1", "residual tolerance of Newton's method"),
+    "lv_x": ("a", "liquid-vapour interface from the contact line, x"),
+    "lv_z": ("a", "liquid-vapour interface from the contact line, z"),
+    "wet_x": ("a", "wet solid surface from the contact line, x"),
+    "wet_z": ("a", "wet solid surface from the contact line, z"),
+    "dry_x": ("a", "dry solid surface from the contact line, x"),
+    "dry_z": ("a", "dry solid surface from the contact line, z"),
     "f_t": ("1", "tangential force of the liquid on the solid corner / gamma (eq. 5)"),
     "f_n": ("1", "normal force of the liquid on the solid corner / gamma (eq. 6)"),
     "closure_k": ("1", "prefactor k of the closure eq. 4"),
@@ -73,7 +88,7 @@ def case_dataset(result):
     shape = (1,) * len(PARAMETER_DIMS)
     data_vars = {}
     for name, value in scalars.items():
-        dtype = np.int32 if name in ("converged", "iterations") else np.float64
+        dtype = np.int32 if name in ("converged", "iterations", "n_nodes") else np.float64
         data_vars[name] = (PARAMETER_DIMS, np.full(shape, value, dtype=dtype))
     for name, (dim, values) in result.profiles.items():
         data_vars[name] = (dim, np.asarray(values, dtype=float))
@@ -137,6 +152,11 @@ def combine_cases(paths, study):
     parts = [scalar_part(open_case(p)) for p in sorted(paths)]
     ds = xr.combine_by_coords(parts, compat="no_conflicts", join="outer",
                               combine_attrs="drop_conflicts", data_vars="all", coords="different")
+    for name, var in ds.data_vars.items():
+        missing = [str(m) for m in ds.model.values
+                   if not any(name in p and p.model.values[0] == m for p in parts)]
+        if missing:
+            var.attrs["comment"] = f"not defined by model {', '.join(missing)}: NaN there"
     expected = math.prod(ds.sizes[d] for d in PARAMETER_DIMS)
     if expected != len(parts):
         raise ValueError(f"study {study!r}: {len(parts)} cases do not fill the "

@@ -20,7 +20,9 @@ STYLE = {  # (model, transmission) -> line / marker style
     ("analytic", "none"): dict(color="k", ls="-", marker=None),
     ("analytic", "normal"): dict(color="C0", ls="-", marker=None),
     ("analytic", "vectorial"): dict(color="C3", ls="--", marker=None),
+    ("dft", "none"): dict(color="C1", ls="none", marker="D"),
 }
+LABELS = {("analytic", "none"): "eq. 3", ("dft", "none"): "DFT, rigid wedge"}
 
 
 def _series(ds, x):
@@ -33,7 +35,8 @@ def _series(ds, x):
 
 
 def _label(selection, varying):
-    parts = [f"{selection['model']}"]
+    model = (selection["model"], selection["transmission"])
+    parts = [LABELS.get(model, selection["model"])]
     if selection["transmission"] != "none":
         parts.append(selection["transmission"])
     parts += [f"{d}={v:.3g}" for d, v in varying.items() if d not in ("model", "transmission")]
@@ -65,7 +68,7 @@ def fig2_liquid_vs_solid_angle(ds, paths):
         style = STYLE.get((selection["model"], selection["transmission"]),
                           dict(color="C2", ls="none", marker="s"))
         _plot_series(ax, sub.theta_S.values, sub.theta_L.values, sub.converged.values, style,
-                     _label(selection, varying) + (" (eq. 3)" if selection["model"] == "analytic" else ""))
+                     _label(selection, varying))
     for theta_Y in ds.theta_Y.values:
         ax.axhline(theta_Y, color="0.6", lw=0.8, ls=":")
         ax.annotate(f"Young, theta_Y = {theta_Y:.3g}", (ds.theta_S.min(), theta_Y),

@@ -3,7 +3,7 @@
 A case is the unit of work of the pipeline and of ``wetsim solve``.  It is
 written as a mapping (YAML or JSON)::
 
-    model: analytic            # analytic (paper eqs. 3-8)
+    model: analytic            # analytic (paper eqs. 3-8) | dft (sharp-kink DFT)
     theta_Y: 0.96              # Young's angle, rad, in (0, pi)
     gamma_SV: 1.0              # solid-vapour tension / gamma, > 0
     substrate:                 # the effects the scene calls for
@@ -13,6 +13,7 @@ written as a mapping (YAML or JSON)::
       transmission: normal     # normal | vectorial
     measure_distance: 1.0      # arclength (units of a) of the chords that define the angles
     closure_k: 0.477           # prefactor of the closure eq. 4 (analytic model)
+    resolution: default        # dft: a preset (coarse, default, fine) or explicit values
 
 A rigid substrate is ``{kind: rigid, theta_S: <wedge angle, default pi>}``.
 Every value is checked here, once, with a message that names the key and
@@ -22,79 +23,14 @@ its allowed range; the CLI, the pipeline and the solvers share this check.
 import math
 from dataclasses import asdict, dataclass, field
 
+from wetsim.resolution import PRESETS, Resolution, resolution_from
+from wetsim.validation import ParameterError, check_choice, check_keys, check_number
 from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
 
-MODELS = ("analytic",)
+__all__ = ["Case", "Elastic", "ParameterError", "Rigid", "case_from_mapping"]
+
+MODELS = ("analytic", "dft")
 SUBSTRATES = ("rigid", "elastic")
-
-
-class ParameterError(ValueError):
-    """A case or config value outside its allowed range, or an unknown key."""
-
-
-@dataclass(frozen=True)
-class Range:
-    """An interval of allowed values, printed as in mathematics."""
-
-    low: float
-    high: float
-    low_open: bool
-    high_open: bool
-    meaning: str
-
-    def __contains__(self, value):
-        above = value > self.low if self.low_open else value >= self.low
-        below = value < self.high if self.high_open else value <= self.high
-        return above and below
-
-    def __str__(self):
-        def show(v):
-            if v == math.pi:
-                return "pi"
-            return "inf" if math.isinf(v) else f"{v:g}"
-
-        return (("(" if self.low_open else "[") + f"{show(self.low)}, {show(self.high)}"
-                + (")" if self.high_open else "]"))
-
-
-RANGES = {
-    "theta_Y": Range(0.0, math.pi, True, True, "Young's angle, rad"),
-    "gamma_SV": Range(0.0, math.inf, True, True, "solid-vapour tension / gamma"),
-    "softness": Range(0.0, math.inf, False, False, "elasto-capillary number gamma/(E a)"),
-    "h_over_a": Range(1.0, math.inf, True, False, "elastic layer thickness / a (inf = half-space)"),
-    "theta_S": Range(0.0, math.pi, True, False, "opening angle of the rigid solid wedge, rad"),
-    "measure_distance": Range(0.0, math.inf, True, True, "chord arclength for the angles, units of a"),
-    "closure_k": Range(0.0, math.inf, True, True, "prefactor k of the closure eq. 4"),
-}
-
-
-def check_number(name, value, where):
-    """Return ``value`` as a float, or raise ParameterError naming ``where``."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(f"{where}: expected a number, got {value!r}")
-    value = float(value)
-    allowed = RANGES[name]
-    if math.isnan(value) or value not in allowed:
-        raise ParameterError(
-            f"{where} = {value:g} is outside the allowed range {allowed} ({allowed.meaning})"
-        )
-    return value
-
-
-def check_choice(value, choices, where):
-    if value not in choices:
-        raise ParameterError(f"{where} = {value!r} is not one of {', '.join(choices)}")
-    return value
-
-
-def check_keys(mapping, allowed, where):
-    if not isinstance(mapping, dict):
-        raise ParameterError(f"{where}: expected a mapping, got {mapping!r}")
-    unknown = sorted(set(mapping) - set(allowed))
-    if unknown:
-        raise ParameterError(
-            f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})"
-        )
 
 
 @dataclass(frozen=True)
@@ -125,6 +61,7 @@ class Case:
     model: str = "analytic"
     measure_distance: float = 1.0
     closure_k: float = FLAMANT_K
+    resolution: Resolution = PRESETS["default"]
 
     @property
     def gamma_SL(self):
@@ -162,8 +99,7 @@ class Case:
 
     def to_mapping(self):
         """Plain mapping that :func:`case_from_mapping` reads back to an equal case."""
-        mapping = asdict(self)
-        return mapping
+        return asdict(self)
 
     def case_id(self):
         """Stable, readable file stem, e.g. ``analytic_elastic-normal_tY0.96_gSV1_s0.01_h1000``."""
@@ -206,7 +142,7 @@ def case_from_mapping(mapping, where="case"):
     gamma_SL = gamma_SV - cos theta_Y is not positive.
     """
     check_keys(mapping, {"model", "theta_Y", "gamma_SV", "substrate", "measure_distance",
-                         "closure_k"}, where)
+                         "closure_k", "resolution"}, where)
     for key in ("theta_Y", "gamma_SV", "substrate"):
         if key not in mapping:
             raise ParameterError(f"{where}.{key} is required")
@@ -219,7 +155,11 @@ def case_from_mapping(mapping, where="case"):
                                       f"{where}.measure_distance"),
         closure_k=check_number("closure_k", mapping.get("closure_k", FLAMANT_K),
                                f"{where}.closure_k"),
+        resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution"),
     )
+    if case.model == "dft" and case.substrate.kind != "rigid":
+        raise ParameterError(f"{where}.model = 'dft' solves rigid substrates so far; "
+                             f"{where}.substrate.kind = {case.substrate.kind!r} needs model 'analytic'")
     if case.gamma_SL <= 0.0:
         raise ParameterError(
             f"{where}: gamma_SL = gamma_SV - cos(theta_Y) = {case.gamma_SL:g} must be > 0 "

@@ -10,8 +10,16 @@ import math
 import time
 from dataclasses import dataclass, field
 
-from wetsim import wedge
+import numpy as np
+
+from wetsim import geometry, wedge
+from wetsim.interface import LiquidInterface, SolidShape
 from wetsim.scene import Case
+from wetsim.stress import surface_force
+
+#: Observed order of convergence of the DFT angles under refinement (second
+#: order, measured 1.8-1.9 on flat and wedge solids): used for the error estimate.
+DFT_ORDER = 2.0
 
 
 @dataclass
@@ -52,7 +60,65 @@ def solve_analytic(case):
                       wall_time=time.perf_counter() - start, resolution=resolution)
 
 
-SOLVERS = {"analytic": solve_analytic}
+def _rigid_interface(case, resolution):
+    solid = SolidShape.wedge(case.substrate.theta_S)
+    problem = LiquidInterface(case.theta_Y, solid, resolution)
+    guess = float(wedge.liquid_angle(case.substrate.theta_S, case.theta_Y))
+    return solid, problem.solve(problem.straight(guess))
+
+
+def _resolution_values(resolution, nodes):
+    return {"n_nodes": nodes, "spacing_at_line": resolution.spacing_at_line,
+            "growth_ratio": resolution.growth_ratio, "extent": resolution.extent,
+            "tolerance": resolution.tolerance}
+
+
+def solve_dft_rigid(case):
+    """Sharp-kink DFT interface on a rigid wedge (physics.md section 3).
+
+    Angles are measured on chords of arclength ``measure_distance``; the
+    discretisation error of theta_L is estimated by Richardson from a
+    second solve at twice the spacing (order :data:`DFT_ORDER`).
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    solid, interface = _rigid_interface(case, resolution)
+    _, coarse = _rigid_interface(case, resolution.refined(0.5))
+    ell = case.measure_distance
+    theta_L, theta_S, theta_SL, theta_SV = geometry.contact_angles(
+        solid.wet, solid.wet_direction, solid.dry, solid.dry_direction, interface.lv_direction, ell)
+    coarse_theta_L = geometry.contact_angles(
+        solid.wet, solid.wet_direction, solid.dry, solid.dry_direction, coarse.lv_direction, ell)[0]
+    arclengths = resolution.arclengths()
+    liquid = solid.liquid_boundary(interface.lv, interface.lv_direction)
+    f_x, f_z = surface_force(case.theta_Y, case.gamma_SV, solid, liquid, arclengths)
+    values = {
+        "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
+        "theta_micro": interface.theta_micro, "f_x": float(f_x), "f_z": float(f_z),
+        "theta_L_error": abs(theta_L - coarse_theta_L) / (2.0 ** DFT_ORDER - 1.0),
+        "measure_distance": ell,
+        **_resolution_values(resolution, len(interface.lv)),
+    }
+    extent = arclengths[-1]
+    profiles = {
+        "lv_x": ("lv", interface.lv[:, 0]), "lv_z": ("lv", interface.lv[:, 1]),
+        "wet_x": ("wet", [solid.wet[0, 0], solid.wet[0, 0] + extent * solid.wet_direction[0]]),
+        "wet_z": ("wet", [solid.wet[0, 1], solid.wet[0, 1] + extent * solid.wet_direction[1]]),
+        "dry_x": ("dry", [solid.dry[0, 0], solid.dry[0, 0] + extent * solid.dry_direction[0]]),
+        "dry_z": ("dry", [solid.dry[0, 1], solid.dry[0, 1] + extent * solid.dry_direction[1]]),
+    }
+    converged = interface.converged and coarse.converged
+    return CaseResult(case, values, converged=converged, residual=interface.residual,
+                      iterations=interface.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe(), profiles=profiles)
+
+
+def solve_dft(case):
+    """Sharp-kink DFT model; the substrate kinds it handles are checked in wetsim.scene."""
+    return solve_dft_rigid(case)
+
+
+SOLVERS = {"analytic": solve_analytic, "dft": solve_dft}
 
 
 def solve_case(case):

@@ -17,7 +17,8 @@ import numpy as np
 
 from wetsim.scene import ParameterError, case_from_mapping
 
-STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance"}
+STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance",
+              "resolution"}
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
                         "elastic": ("softness", "h_over_a", "transmission")}
 
@@ -71,8 +72,9 @@ def expand_study(name, study, closure_k=None):
             "gamma_SV": point.pop("gamma_SV"),
             "substrate": {"kind": kind, **point},
         }
-        if "measure_distance" in study:
-            mapping["measure_distance"] = study["measure_distance"]
+        for key in ("measure_distance", "resolution"):
+            if key in study:
+                mapping[key] = study[key]
         if closure_k is not None:
             mapping["closure_k"] = closure_k
         label = ", ".join(f"{k}={v}" for k, v in zip(axes, values))

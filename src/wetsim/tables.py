@@ -68,4 +68,32 @@ def write(table, csv_path, md_path):
             handle.write("| " + " | ".join(_text(row[c]) for c in columns) + " |\n")
 
 
-TABLES = {"limits": limits}
+FIG2_COLUMNS = ("theta_Y", "gamma_SV", "theta_S", "converged", "theta_L_dft", "theta_L_error",
+                "theta_L_eq3", "delta_theta_L", "theta_micro", "residual", "iterations",
+                "wall_time")
+
+
+def fig2_dft_vs_eq3(ds):
+    """DFT liquid angle on rigid wedges against eq. 3 (paper Fig. 2).
+
+    ``theta_L_error`` is the solver's estimated discretisation error, so a
+    difference ``delta_theta_L`` well above it is physics, not numerics.
+    """
+    rows = []
+    dft = ds.sel(model="dft", transmission="none")
+    for theta_Y, gamma_SV, theta_S in itertools.product(
+            dft.theta_Y.values, dft.gamma_SV.values, dft.substrate_angle.values):
+        case = dft.sel(theta_Y=theta_Y, gamma_SV=gamma_SV, substrate_angle=theta_S).squeeze()
+        eq3 = float(wedge.liquid_angle(theta_S, theta_Y))
+        theta_L = float(case.theta_L)
+        rows.append(dict(
+            theta_Y=float(theta_Y), gamma_SV=float(gamma_SV), theta_S=float(theta_S),
+            converged=int(case.converged), theta_L_dft=theta_L,
+            theta_L_error=float(case.theta_L_error), theta_L_eq3=eq3,
+            delta_theta_L=theta_L - eq3, theta_micro=float(case.theta_micro),
+            residual=float(case.residual), iterations=int(case.iterations),
+            wall_time=float(case.wall_time)))
+    return FIG2_COLUMNS, rows
+
+
+TABLES = {"limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3}

@@ -35,10 +35,24 @@ $defs:
       models:
         type: array
         minItems: 1
-        items: {enum: [analytic]}
+        items: {enum: [analytic, dft]}
         default: [analytic]
       theta_Y: {$ref: "#/$defs/number_or_grid", description: "Young's angle, rad, in (0, pi)"}
       gamma_SV: {$ref: "#/$defs/number_or_grid", description: "solid-vapour tension / gamma, > 0"}
+      resolution:
+        description: "dft: a preset (coarse, default, fine) or {preset, spacing_at_line, growth_ratio, core, extent, tolerance, max_iterations}"
+        oneOf:
+          - {enum: [coarse, default, fine]}
+          - type: object
+            additionalProperties: false
+            properties:
+              preset: {enum: [coarse, default, fine]}
+              spacing_at_line: {type: number}
+              growth_ratio: {type: number}
+              core: {type: number}
+              extent: {type: number}
+              tolerance: {type: number}
+              max_iterations: {type: integer}
       measure_distance:
         type: number
         exclusiveMinimum: 0
@@ -91,6 +105,11 @@ properties:
     additionalProperties: false
     properties:
       limits:
+        type: object
+        additionalProperties: false
+        required: [study]
+        properties: {study: {type: string}}
+      fig2_dft_vs_eq3:
         type: object
         additionalProperties: false
         required: [study]

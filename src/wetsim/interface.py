@@ -1,0 +1,194 @@
+"""Liquid-vapour interface in equilibrium on a given solid shape (sharp-kink DFT).
+
+physics.md section 3 (paper eq. 2, supplement eq. pr): with
+``Phi_ab = -A_ab I_a`` the repulsive pressure in the liquid is
+``p_r = const + I_L + beta I_S`` (units gamma/a), and ``p_r = 0`` on the
+liquid-vapour interface, so on every point of it
+
+    R(r) = I_L(r) + beta I_S(r) - 8/3 + dp = 0,       beta = (1 + cos theta_Y)/2,
+
+``dp`` the Laplace pressure (0 for a wedge: no length scale but a).
+
+Discretisation (physics.md, "discretisation lesson"): the interface is a
+polyline from the contact line, with node arclengths from the
+:class:`~wetsim.resolution.Resolution`, ending in a straight ray of free
+angle.  The unknowns are the directions of the segments and of the ray;
+the equations are collocated at the nodes, the contact line included,
+where the corner angles of the domains enter exactly through the boundary
+form of :mod:`wetsim.domain`.  Newton's method with the exact Jacobian
+(boundary-motion derivatives of :mod:`wetsim.domain`; the ray column by a
+central difference) and a backtracking line search.
+
+The solid enters only through its shape (:class:`SolidShape`): this
+module is the capillary effect "DFT on a given solid", reused by the
+coupled elastic solver.
+"""
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from wetsim import geometry
+from wetsim.domain import Boundary, domain_gradient, domain_integral, vertex_derivatives
+from wetsim.potentials import beta as liquid_solid_ratio
+
+#: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
+FLAT_BOUNDARY_POTENTIAL = 8.0 / 3.0
+
+#: Central-difference step of the ray-angle column of the Jacobian, rad.
+RAY_STEP = 1e-6
+
+
+@dataclass(frozen=True, eq=False)
+class SolidShape:
+    """Solid surface near the contact line, from the line outward on both sides.
+
+    ``wet`` (n_w, 2) and ``dry`` (n_d, 2): polylines in a, both starting at
+    the contact line; ``wet_direction`` and ``dry_direction``: unit vectors
+    of the straight rays beyond their last nodes.  The liquid lies on the
+    wet side (x < 0).
+    """
+
+    wet: np.ndarray
+    dry: np.ndarray
+    wet_direction: np.ndarray
+    dry_direction: np.ndarray
+
+    @classmethod
+    def wedge(cls, theta_S):
+        """Rigid symmetric wedge of opening ``theta_S`` (pi: flat), apex at the origin.
+
+        Faces inclined by ``(pi - theta_S)/2`` below the horizontal, as the
+        ridge of paper Fig. 2 (upper inset).
+        """
+        tilt = 0.5 * (math.pi - theta_S)
+        origin = np.zeros((1, 2))
+        return cls(origin, origin, geometry.direction(math.pi + tilt), geometry.direction(-tilt))
+
+    @property
+    def contact_line(self):
+        return self.wet[0]
+
+    def boundary(self):
+        """Boundary of the solid domain (in along the dry ray, out along the wet ray)."""
+        vertices = np.concatenate([self.dry[::-1], self.wet[1:]])
+        return Boundary(vertices, self.dry_direction, self.wet_direction)
+
+    def liquid_boundary(self, lv, lv_direction):
+        """Boundary of the liquid: in along the wet solid, out along the interface ``lv``."""
+        vertices = np.concatenate([self.wet[::-1], lv[1:]])
+        return Boundary(vertices, self.wet_direction, lv_direction)
+
+    def wet_angle(self):
+        """Direction angle of the first wet piece at the contact line."""
+        first = self.wet[1] - self.wet[0] if len(self.wet) > 1 else self.wet_direction
+        return geometry.angle_of(first)
+
+
+@dataclass
+class InterfaceSolution:
+    """Equilibrium interface: nodes from the contact line, far-ray direction, diagnostics."""
+
+    lv: np.ndarray
+    lv_direction: np.ndarray
+    theta_micro: float
+    residual: float
+    iterations: int
+    converged: bool
+    wall_time: float
+    residual_history: list = field(default_factory=list)
+
+    @property
+    def far_angle(self):
+        """Direction angle of the far-field ray, rad."""
+        return geometry.angle_of(self.lv_direction)
+
+
+class LiquidInterface:
+    """The liquid-vapour equilibrium problem on one solid shape at one resolution."""
+
+    def __init__(self, theta_Y, solid, resolution, dp=0.0):
+        self.beta = float(liquid_solid_ratio(theta_Y))
+        self.solid = solid
+        self.resolution = resolution
+        self.dp = dp
+        self.steps = np.diff(resolution.arclengths())
+        self.solid_boundary = solid.boundary()
+
+    def nodes(self, angles):
+        """Interface nodes from segment directions ``angles[:-1]`` (the last entry is the ray)."""
+        segment_angles = angles[:-1]
+        steps = self.steps[:, None] * np.column_stack([np.cos(segment_angles),
+                                                       np.sin(segment_angles)])
+        return self.solid.contact_line + np.concatenate([np.zeros((1, 2)),
+                                                         np.cumsum(steps, axis=0)])
+
+    def _liquid(self, angles):
+        lv = self.nodes(angles)
+        return lv, self.solid.liquid_boundary(lv, geometry.direction(angles[-1]))
+
+    def residual(self, angles):
+        """``I_L + beta I_S - 8/3 + dp`` at every interface node."""
+        lv, liquid = self._liquid(angles)
+        return (domain_integral(liquid, lv) + self.beta * domain_integral(self.solid_boundary, lv)
+                - FLAT_BOUNDARY_POTENTIAL + self.dp)
+
+    def jacobian(self, angles):
+        """d residual / d angles: exact for the segments, central difference for the ray."""
+        lv, liquid = self._liquid(angles)
+        d_dx, d_dz = vertex_derivatives(liquid, lv)
+        first = len(self.solid.wet) - 1          # column of lv[0] among the liquid's vertices
+        d_dx, d_dz = d_dx[:, first:], d_dz[:, first:]
+        moving = domain_gradient(liquid, lv) + self.beta * domain_gradient(self.solid_boundary, lv)
+        diagonal = np.arange(len(lv))
+        d_dx[diagonal, diagonal] += moving[:, 0]
+        d_dz[diagonal, diagonal] += moving[:, 1]
+        # node j moves with every segment k <= j: sum the node columns from the far end
+        tail_x = np.cumsum(d_dx[:, :0:-1], axis=1)[:, ::-1]
+        tail_z = np.cumsum(d_dz[:, :0:-1], axis=1)[:, ::-1]
+        segment_angles = angles[:-1]
+        jac = np.empty((len(lv), len(angles)))
+        jac[:, :-1] = self.steps * (-np.sin(segment_angles) * tail_x
+                                    + np.cos(segment_angles) * tail_z)
+        ahead, behind = angles.copy(), angles.copy()
+        ahead[-1] += RAY_STEP
+        behind[-1] -= RAY_STEP
+        jac[:, -1] = (self.residual(ahead) - self.residual(behind)) / (2 * RAY_STEP)
+        return jac
+
+    def straight(self, theta_L):
+        """Initial guess: a straight interface at angle ``theta_L`` from the wet solid."""
+        return np.full(len(self.steps) + 1, self.solid.wet_angle() - theta_L)
+
+    def solve(self, initial_angles):
+        """Newton with backtracking from ``initial_angles``; never raises on non-convergence."""
+        start = time.perf_counter()
+        angles = np.array(initial_angles, dtype=float)
+        residual = self.residual(angles)
+        norm = np.max(np.abs(residual))
+        history = [norm]
+        iterations = 0
+        tolerance = self.resolution.tolerance
+        while norm > tolerance and iterations < self.resolution.max_iterations:
+            iterations += 1
+            step = np.linalg.solve(self.jacobian(angles), -residual)
+            largest = np.max(np.abs(step))
+            if largest > 0.3:
+                step *= 0.3 / largest
+            length = 1.0
+            while True:
+                trial = angles + length * step
+                trial_residual = self.residual(trial)
+                trial_norm = np.max(np.abs(trial_residual))
+                if trial_norm < (1 - 1e-4 * length) * norm or length < 1e-3:
+                    break
+                length *= 0.5
+            angles, residual, norm = trial, trial_residual, trial_norm
+            history.append(norm)
+        lv = self.nodes(angles)
+        theta_micro = (self.solid.wet_angle() - angles[0]) % (2 * math.pi)
+        return InterfaceSolution(lv, geometry.direction(angles[-1]), theta_micro, float(norm),
+                                 iterations, bool(norm <= tolerance),
+                                 time.perf_counter() - start, history)

@@ -1,0 +1,72 @@
+"""Capillary stress on the solid surface from the sharp-kink DFT (physics.md section 4).
+
+Normal transmission, supplement eq. (hap), in units of gamma/a with
+``beta = (1 + cos theta_Y)/2`` and ``wet = 1`` under the liquid:
+
+    sigma_s = -beta I_L - gamma_SV I_S + (8/3) gamma_SV + wet * p_L,
+    p_L     = -8/3 + dp + beta I_S + I_L          (contact pressure of the liquid),
+
+and the traction on the solid is ``t = -sigma_s n`` (n the outward normal
+of the solid).  On a surface ``z(x)``, ``n ds = (-z', 1) dx``, so the
+vertical force per unit undeformed length is exactly ``-sigma_s``
+(physics.md section 7).
+"""
+
+import numpy as np
+
+from wetsim.domain import domain_integral
+from wetsim.potentials import beta as liquid_solid_ratio
+
+FLAT_BOUNDARY_POTENTIAL = 8.0 / 3.0
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(6)
+
+
+def normal_stress(theta_Y, gamma_SV, liquid, solid, points, wet, dp=0.0):
+    """``sigma_s`` (gamma/a) at solid-surface ``points`` (M, 2); ``wet`` (M,) bool, eq. (hap)."""
+    beta = liquid_solid_ratio(theta_Y)
+    I_L = domain_integral(liquid, points)
+    I_S = domain_integral(solid, points)
+    contact_pressure = -FLAT_BOUNDARY_POTENTIAL + dp + beta * I_S + I_L
+    return (-beta * I_L - gamma_SV * I_S + FLAT_BOUNDARY_POTENTIAL * gamma_SV
+            + np.where(wet, contact_pressure, 0.0))
+
+
+def face_points(nodes, far_direction, arclengths):
+    """Gauss points along a solid face (polyline from the contact line, then its ray).
+
+    Returns ``points`` (M, 2), ``normals`` (M, 2) (outward normals of the
+    solid, given that the solid lies on the left of a face walked from the
+    contact line: the wet face) and ``weights`` (M,) (arclength, a).  Panels
+    run between the face nodes and, along the ray, between ``arclengths``.
+    """
+    steps = np.diff(nodes, axis=0)
+    walked = np.concatenate([[0.0], np.cumsum(np.hypot(steps[:, 0], steps[:, 1]))])
+    ray_s = arclengths[arclengths > walked[-1]] - walked[-1]
+    ray = nodes[-1] + ray_s[:, None] * far_direction[None, :]
+    corners = np.concatenate([nodes, ray])
+    starts, ends = corners[:-1], corners[1:]
+    lengths = np.hypot(*(ends - starts).T)
+    tangents = (ends - starts) / lengths[:, None]
+    u = 0.5 * (_GL_X + 1.0)
+    points = starts[:, None, :] + (ends - starts)[:, None, :] * u[None, :, None]
+    weights = 0.5 * lengths[:, None] * _GL_W[None, :]
+    normals = np.repeat(np.column_stack([tangents[:, 1], -tangents[:, 0]]), len(u), axis=0)
+    return points.reshape(-1, 2), normals, weights.ravel()
+
+
+def surface_force(theta_Y, gamma_SV, solid, liquid, arclengths, dp=0.0):
+    """Net traction ``int t ds = -int sigma_s n ds`` on the solid, (F_x, F_z) in gamma.
+
+    Integrated along the wet and the dry face of ``solid`` (an
+    :class:`wetsim.interface.SolidShape`) out to the last of
+    ``arclengths``; ``liquid`` is the liquid's boundary.  On a flat rigid
+    solid F_z = gamma sin theta_Y (physics.md section 4).
+    """
+    total = np.zeros(2)
+    for nodes, far, wet, side in ((solid.wet, solid.wet_direction, True, 1.0),
+                                  (solid.dry, solid.dry_direction, False, -1.0)):
+        points, normals, weights = face_points(nodes, far, arclengths)
+        sigma = normal_stress(theta_Y, gamma_SV, liquid, solid.boundary(), points,
+                              np.full(len(points), wet), dp)
+        total += np.sum(-sigma[:, None] * side * normals * weights[:, None], axis=0)
+    return total[0], total[1]

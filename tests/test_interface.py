@@ -1,0 +1,115 @@
+"""Sharp-kink DFT liquid interface on rigid solids: Young's law, convergence, forces."""
+
+import math
+
+import numpy as np
+import pytest
+
+from wetsim import wedge
+from wetsim.interface import LiquidInterface, SolidShape
+from wetsim.resolution import PRESETS, Resolution
+from wetsim.stress import normal_stress, surface_force
+
+FLAT = math.pi
+
+
+def solve(theta_Y, theta_S=FLAT, resolution=PRESETS["default"]):
+    solid = SolidShape.wedge(theta_S)
+    problem = LiquidInterface(theta_Y, solid, resolution)
+    solution = problem.solve(problem.straight(float(wedge.liquid_angle(theta_S, theta_Y))))
+    theta_L = (solid.wet_angle() - solution.far_angle) % (2 * math.pi)
+    return solid, solution, theta_L
+
+
+@pytest.mark.parametrize("theta_Y", [0.3, 0.96, 1.57, 2.4, 2.9])
+def test_flat_rigid_solid_gives_young(theta_Y):
+    _, solution, theta_L = solve(theta_Y)
+    assert solution.converged and solution.residual < 1e-10
+    assert abs(theta_L - theta_Y) < 1e-3
+
+
+@pytest.mark.parametrize("theta_Y", [0.3, 2.4])
+def test_young_converges_at_second_order(theta_Y):
+    errors = [abs(solve(theta_Y, resolution=PRESETS[name])[2] - theta_Y)
+              for name in ("coarse", "default", "fine")]
+    orders = [math.log2(errors[i] / errors[i + 1]) for i in range(2)]
+    assert all(1.6 < order < 2.4 for order in orders), orders
+
+
+def test_microscopic_angle_differs_from_young():
+    """physics.md: about 0.50 rad at the line for theta_Y = 0.96 (the interface curves within a)."""
+    _, solution, _ = solve(0.96)
+    assert solution.theta_micro == pytest.approx(0.50, abs=0.01)
+
+
+@pytest.mark.parametrize("theta_Y, theta_S, theta_L", [(0.96, 2.5, 1.2745), (2.0, 2.5, 2.329),
+                                                       (0.5, 2.0, 1.288)])
+def test_rigid_wedge_against_the_independent_prototype(theta_Y, theta_S, theta_L):
+    """Converged values of an independent prototype (physics.md section 3), not eq. 3."""
+    _, solution, measured = solve(theta_Y, theta_S)
+    assert solution.converged
+    assert measured == pytest.approx(theta_L, abs=1e-3)
+
+
+def test_rigid_wedge_departs_from_eq3_beyond_the_discretisation_error():
+    theta_S = 2.5
+    eq3 = float(wedge.liquid_angle(theta_S, 0.96))
+    default = solve(0.96, theta_S)[2]
+    fine = solve(0.96, theta_S, PRESETS["fine"])[2]
+    assert abs(default - fine) < 2e-4
+    assert abs(default - eq3) > 100 * abs(default - fine)
+
+
+def test_jacobian_matches_finite_differences():
+    problem = LiquidInterface(0.96, SolidShape.wedge(2.6), PRESETS["coarse"])
+    rng = np.random.default_rng(1)
+    angles = problem.straight(1.2) + 0.05 * rng.standard_normal(len(problem.steps) + 1)
+    jac = problem.jacobian(angles)
+    step = 1e-6
+    for k in (0, 1, 7, len(angles) // 2, len(angles) - 2, len(angles) - 1):
+        ahead, behind = angles.copy(), angles.copy()
+        ahead[k] += step
+        behind[k] -= step
+        column = (problem.residual(ahead) - problem.residual(behind)) / (2 * step)
+        assert np.allclose(jac[:, k], column, rtol=1e-5, atol=1e-7 * np.abs(column).max())
+
+
+@pytest.mark.parametrize("theta_Y", [0.5, 0.96, 2.0])
+def test_net_vertical_force_on_a_flat_solid_is_sin_theta_Y(theta_Y):
+    solid, solution, _ = solve(theta_Y)
+    liquid = solid.liquid_boundary(solution.lv, solution.lv_direction)
+    f_x, f_z = surface_force(theta_Y, 1.0, solid, liquid, PRESETS["default"].arclengths())
+    assert f_z == pytest.approx(math.sin(theta_Y), abs=1e-4)
+    assert abs(f_x) < 1e-12  # normal transmission on a flat solid: no tangential traction
+
+
+def test_stress_vanishes_far_from_the_line():
+    theta_Y, gamma_SV = 0.96, 1.3
+    solid, solution, _ = solve(theta_Y)
+    liquid = solid.liquid_boundary(solution.lv, solution.lv_direction)
+    x = np.array([-300.0, -30.0, 30.0, 300.0])
+    points = np.column_stack([x, np.zeros_like(x)])
+    sigma = normal_stress(theta_Y, gamma_SV, liquid, solid.boundary(), points, x < 0)
+    assert np.all(np.abs(sigma[[0, 3]]) < 1e-6)
+    assert np.all(np.abs(sigma) < 1e-3)
+
+
+@pytest.mark.parametrize("theta_Y, theta_S", [(0.05, FLAT), (3.09, FLAT), (2.9, 1.2), (1.0, 0.5)])
+def test_hard_cases_stay_stable(theta_Y, theta_S):
+    """Near-total wetting or drying and sharp wedges: converged, finite, ordered."""
+    _, solution, theta_L = solve(theta_Y, theta_S)
+    assert solution.converged and solution.residual < 1e-10
+    assert np.all(np.isfinite(solution.lv))
+    assert 0.0 < theta_L < math.pi and 0.0 < solution.theta_micro < math.pi
+    if theta_S == FLAT:
+        assert abs(theta_L - theta_Y) < 5e-3
+
+
+def test_nodes_follow_the_resolution():
+    resolution = Resolution(spacing_at_line=0.1, growth_ratio=1.1, core=2.0, extent=100.0)
+    s = resolution.arclengths()
+    steps = np.diff(s)
+    assert s[0] == 0.0 and s[-1] == 100.0
+    assert np.allclose(steps[s[:-1] < 2.0 - 1e-9], 0.1)
+    assert np.all(steps[1:-1] / steps[:-2] <= 1.1 + 1e-12)
+    assert len(resolution.refined(2).arclengths()) > 1.8 * len(s)
