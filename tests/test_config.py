@@ -97,9 +97,10 @@ def test_case_requires_its_keys():
         case_from_mapping({"thetaY": 1.0, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}})
 
 
-def test_dft_on_an_elastic_substrate_is_refused_until_it_exists():
+def test_dft_outside_its_softness_range_is_refused():
     config = _edit(("studies", "fig4", "models"), ["analytic", "dft"])
-    with pytest.raises(ParameterError, match="model = 'dft' solves rigid substrates"):
+    config["studies"]["fig4"]["substrate"]["softness"] = [1.0, float("inf")]
+    with pytest.raises(ParameterError, match="outside the range of the dft model"):
         check(config)
 
 

@@ -125,19 +125,20 @@ class LiquidInterface:
         return self.solid.contact_line + np.concatenate([np.zeros((1, 2)),
                                                          np.cumsum(steps, axis=0)])
 
-    def _liquid(self, angles):
+    def liquid(self, angles):
+        """Interface nodes and the liquid's boundary for ``angles``."""
         lv = self.nodes(angles)
         return lv, self.solid.liquid_boundary(lv, geometry.direction(angles[-1]))
 
     def residual(self, angles):
         """``I_L + beta I_S - 8/3 + dp`` at every interface node."""
-        lv, liquid = self._liquid(angles)
+        lv, liquid = self.liquid(angles)
         return (domain_integral(liquid, lv) + self.beta * domain_integral(self.solid_boundary, lv)
                 - FLAT_BOUNDARY_POTENTIAL + self.dp)
 
     def jacobian(self, angles):
         """d residual / d angles: exact for the segments, central difference for the ray."""
-        lv, liquid = self._liquid(angles)
+        lv, liquid = self.liquid(angles)
         d_dx, d_dz = vertex_derivatives(liquid, lv)
         first = len(self.solid.wet) - 1          # column of lv[0] among the liquid's vertices
         d_dx, d_dz = d_dx[:, first:], d_dz[:, first:]

@@ -61,6 +61,13 @@ METADATA = {
     "growth_ratio": ("1", "ratio of consecutive node spacings beyond the core"),
     "extent": ("a", "arclength of the last node of each interface"),
     "tolerance": ("1", "residual tolerance of Newton's method"),
+    "ridge_height": ("a", "height of the solid at the contact line above the undeformed surface"),
+    "continuation_steps": ("1", "steps of the continuation in softness"),
+    "x_solid": ("a", "material (undeformed) position of the solid surface nodes"),
+    "u_x": ("a", "horizontal displacement of the solid surface"),
+    "u_z": ("a", "vertical displacement of the solid surface"),
+    "t_x": ("1", "horizontal traction on the solid per unit undeformed length / (gamma/a)"),
+    "t_z": ("1", "vertical traction on the solid per unit undeformed length / (gamma/a)"),
     "lv_x": ("a", "liquid-vapour interface from the contact line, x"),
     "lv_z": ("a", "liquid-vapour interface from the contact line, z"),
     "wet_x": ("a", "wet solid surface from the contact line, x"),
@@ -88,7 +95,8 @@ def case_dataset(result):
     shape = (1,) * len(PARAMETER_DIMS)
     data_vars = {}
     for name, value in scalars.items():
-        dtype = np.int32 if name in ("converged", "iterations", "n_nodes") else np.float64
+        integer = name in ("converged", "iterations", "n_nodes", "continuation_steps")
+        dtype = np.int32 if integer else np.float64
         data_vars[name] = (PARAMETER_DIMS, np.full(shape, value, dtype=dtype))
     for name, (dim, values) in result.profiles.items():
         data_vars[name] = (dim, np.asarray(values, dtype=float))

@@ -12,7 +12,7 @@ spacings for convergence studies (the node count roughly doubles).
 """
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -28,18 +28,20 @@ class Resolution:
     core: float = 1.0               # arclength of uniform spacing, a
     extent: float = 2000.0          # arclength of the last node; a ray beyond, a
     tolerance: float = 1e-11        # max |residual| at convergence (units of the equations)
+    solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     max_iterations: int = 60        # Newton iterations before giving up
 
     def __post_init__(self):
         checks = {
             "spacing_at_line": 0.0 < self.spacing_at_line <= 1.0,
             "growth_ratio": 1.0 <= self.growth_ratio <= 2.0,
+            "solid_growth_ratio": 1.0 <= self.solid_growth_ratio <= 2.0,
             "core": 0.0 <= self.core < self.extent,
             "extent": 10.0 <= self.extent <= 1e8,
             "tolerance": 0.0 < self.tolerance < 1e-3,
             "max_iterations": isinstance(self.max_iterations, int) and self.max_iterations >= 1,
         }
-        allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 2]",
+        allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 2]", "solid_growth_ratio": "[1, 2]",
                    "core": "[0, extent)", "extent": "[10, 1e8]", "tolerance": "(0, 1e-3)",
                    "max_iterations": "integer >= 1"}
         for name, ok in checks.items():
@@ -63,8 +65,9 @@ class Resolution:
 
     def refined(self, factor=2):
         """Spacings divided by ``factor`` (growth ratio to the power 1/factor)."""
-        return Resolution(self.spacing_at_line / factor, self.growth_ratio ** (1.0 / factor),
-                          self.core, self.extent, self.tolerance, self.max_iterations)
+        return replace(self, spacing_at_line=self.spacing_at_line / factor,
+                       growth_ratio=self.growth_ratio ** (1.0 / factor),
+                       solid_growth_ratio=self.solid_growth_ratio ** (1.0 / factor))
 
     def describe(self):
         n = len(self.arclengths())

@@ -30,6 +30,9 @@ from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
 __all__ = ["Case", "Elastic", "ParameterError", "Rigid", "case_from_mapping"]
 
 MODELS = ("analytic", "dft")
+#: The coupled DFT-elasticity solver: largest softness, transmission models.
+DFT_MAX_SOFTNESS = 1e5
+DFT_TRANSMISSIONS = ("normal", "vectorial")
 SUBSTRATES = ("rigid", "elastic")
 
 
@@ -157,9 +160,15 @@ def case_from_mapping(mapping, where="case"):
                                f"{where}.closure_k"),
         resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution"),
     )
-    if case.model == "dft" and case.substrate.kind != "rigid":
-        raise ParameterError(f"{where}.model = 'dft' solves rigid substrates so far; "
-                             f"{where}.substrate.kind = {case.substrate.kind!r} needs model 'analytic'")
+    if case.model == "dft" and case.substrate.kind == "elastic":
+        if not case.softness <= DFT_MAX_SOFTNESS:
+            raise ParameterError(
+                f"{where}.substrate.softness = {case.softness:g} is outside the range of the "
+                f"dft model [0, {DFT_MAX_SOFTNESS:g}] (the soft limit is the analytic model's)")
+        if case.transmission not in DFT_TRANSMISSIONS:
+            raise ParameterError(
+                f"{where}.substrate.transmission = {case.transmission!r}: the dft model "
+                f"supports {', '.join(DFT_TRANSMISSIONS)} so far")
     if case.gamma_SL <= 0.0:
         raise ParameterError(
             f"{where}: gamma_SL = gamma_SV - cos(theta_Y) = {case.gamma_SL:g} must be > 0 "

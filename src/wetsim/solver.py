@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry, wedge
+from wetsim.coupled import CoupledProblem, contact_angles, solve_with_continuation
+from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
 from wetsim.scene import Case
 from wetsim.stress import surface_force
@@ -61,7 +63,7 @@ def solve_analytic(case):
 
 
 def _rigid_interface(case, resolution):
-    solid = SolidShape.wedge(case.substrate.theta_S)
+    solid = SolidShape.wedge(case.substrate_angle)
     problem = LiquidInterface(case.theta_Y, solid, resolution)
     guess = float(wedge.liquid_angle(case.substrate.theta_S, case.theta_Y))
     return solid, problem.solve(problem.straight(guess))
@@ -113,9 +115,57 @@ def solve_dft_rigid(case):
                       resolution=resolution.describe(), profiles=profiles)
 
 
+def solve_dft_elastic(case):
+    """Sharp-kink DFT coupled to the elastic layer (wetsim.coupled), continuation in softness.
+
+    The error estimate of theta_L compares with a solve at twice the spacing.
+    """
+    start = time.perf_counter()
+    problem, solution, steps = _coupled(case, case.resolution)
+    coarse_problem, coarse, _ = _coupled(case, case.resolution.refined(0.5))
+    ell = case.measure_distance
+    theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
+    coarse_theta_L = contact_angles(coarse_problem, coarse, ell)[0]
+    P = problem.surface(solution.u)
+    solid = problem.solid_shape(P)
+    lv, liquid = problem.interface(P).liquid(solution.angles)
+    traction = problem.traction(P, liquid, solid.boundary())
+    f_x, f_z = node_weights(problem.x) @ traction
+    values = {
+        "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
+        "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
+        "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
+        "theta_L_error": abs(theta_L - coarse_theta_L) / (2.0 ** DFT_ORDER - 1.0),
+        "measure_distance": ell, "continuation_steps": steps,
+        **_resolution_values(case.resolution, len(lv)),
+    }
+    profiles = {
+        "lv_x": ("lv", lv[:, 0]), "lv_z": ("lv", lv[:, 1]),
+        "wet_x": ("wet", solid.wet[:, 0]), "wet_z": ("wet", solid.wet[:, 1]),
+        "dry_x": ("dry", solid.dry[:, 0]), "dry_z": ("dry", solid.dry[:, 1]),
+        "x_solid": ("solid", problem.x), "u_x": ("solid", solution.u[:, 0]),
+        "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
+        "t_z": ("solid", traction[:, 1]),
+    }
+    return CaseResult(case, values, converged=solution.converged and coarse.converged,
+                      residual=solution.residual, iterations=solution.iterations,
+                      wall_time=time.perf_counter() - start,
+                      resolution=case.resolution.describe() + f"; {problem.n_solid} solid nodes",
+                      profiles=profiles)
+
+
+def _coupled(case, resolution):
+    problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
+                             resolution, transmission=case.transmission)
+    solution, steps = solve_with_continuation(problem, case.softness)
+    return problem, solution, steps
+
+
 def solve_dft(case):
-    """Sharp-kink DFT model; the substrate kinds it handles are checked in wetsim.scene."""
-    return solve_dft_rigid(case)
+    """Sharp-kink DFT model on a rigid wedge or on the elastic layer."""
+    if case.substrate.kind == "rigid" or case.softness == 0.0:
+        return solve_dft_rigid(case)
+    return solve_dft_elastic(case)
 
 
 SOLVERS = {"analytic": solve_analytic, "dft": solve_dft}

@@ -21,14 +21,25 @@ FLAT_BOUNDARY_POTENTIAL = 8.0 / 3.0
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(6)
 
 
+def stress_coefficients(theta_Y, gamma_SV, wet, dp=0.0):
+    """``sigma_s = c_L I_L + c_S I_S + c_0`` (eq. hap): the coefficients, per point.
+
+    Dry: ``c_L = -beta``, ``c_S = -gamma_SV``, ``c_0 = (8/3) gamma_SV``; wet
+    adds the contact pressure ``p_L``: ``c_L += 1``, ``c_S += beta``,
+    ``c_0 += dp - 8/3``.
+    """
+    beta = liquid_solid_ratio(theta_Y)
+    wet = np.asarray(wet, dtype=float)
+    c_L = -beta + wet
+    c_S = -gamma_SV + beta * wet
+    c_0 = FLAT_BOUNDARY_POTENTIAL * gamma_SV + wet * (dp - FLAT_BOUNDARY_POTENTIAL)
+    return c_L, c_S, c_0
+
+
 def normal_stress(theta_Y, gamma_SV, liquid, solid, points, wet, dp=0.0):
     """``sigma_s`` (gamma/a) at solid-surface ``points`` (M, 2); ``wet`` (M,) bool, eq. (hap)."""
-    beta = liquid_solid_ratio(theta_Y)
-    I_L = domain_integral(liquid, points)
-    I_S = domain_integral(solid, points)
-    contact_pressure = -FLAT_BOUNDARY_POTENTIAL + dp + beta * I_S + I_L
-    return (-beta * I_L - gamma_SV * I_S + FLAT_BOUNDARY_POTENTIAL * gamma_SV
-            + np.where(wet, contact_pressure, 0.0))
+    c_L, c_S, c_0 = stress_coefficients(theta_Y, gamma_SV, wet, dp)
+    return c_L * domain_integral(liquid, points) + c_S * domain_integral(solid, points) + c_0
 
 
 def face_points(nodes, far_direction, arclengths):

@@ -1,0 +1,447 @@
+"""Self-consistent liquid interface and elastic solid (paper Figs. 1 and 4).
+
+The capillary effect (:mod:`wetsim.interface`: the liquid-vapour
+equilibrium on a given solid shape), the capillary stress on the solid
+(:mod:`wetsim.stress`) and the elastic response (:mod:`wetsim.elastic`)
+are solved together by Newton's method:
+
+    R_L = I_L + beta I_S - 8/3 = 0          at the liquid-vapour nodes,
+    R_S = u / softness - G t(u, interface)  at the solid nodes,
+
+``u = (u_x, u_z)`` the surface displacement on fixed material nodes ``x``
+(the contact line is the material point x = 0), ``G`` the influence
+matrix of the layer (or half-space) for unit softness, ``t`` the traction
+per unit undeformed length (physics.md section 7): ``t = -sigma_s (-Z', X')``
+with ``(X, Z) = (x + u_x, u_z)``.
+
+``sigma_s`` is the DFT stress (eq. hap) where the solid nodes resolve the
+cut-off, ``|x| <= dft_extent``; beyond, where a polyline node would act as
+a corner at scale a and add a spurious tension, it is the continuum
+Laplace stress ``gamma_SV kappa`` (dry) and ``gamma_SL kappa`` (wet), with
+the discrete (Menger) curvature of the surface (supplement eqs.
+laplaceSVll, laplaceSLll).
+
+The Jacobian is exact for the DFT blocks (boundary-motion derivatives of
+:mod:`wetsim.domain`), local finite differences for the continuum stress
+and the normals, and a central difference for the far-ray angle.
+Continuation in softness from the rigid solution gives the initial guesses.
+"""
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.linalg import lu_factor, lu_solve
+
+from wetsim import geometry
+from wetsim.domain import domain_gradient, domain_integral, vertex_derivatives
+from wetsim.elastic import influence_matrix
+from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
+from wetsim.potentials import beta as liquid_solid_ratio
+from wetsim.stress import stress_coefficients
+from wetsim.transmission import depth_integral, surface_frames, vectorial_traction
+
+#: Solid nodes extend to this many layer thicknesses (the layer response
+#: decays like exp(-0.74 |x|/h)), and at least to the interface extent.
+SOLID_EXTENT_IN_H = 12.0
+#: Half-space: solid extent in units of the interface extent (gauge point).
+HALF_SPACE_EXTENT = 10.0
+#: DFT stress where the solid nodes resolve a (physics.md section 7), a.
+DFT_EXTENT = 6.0
+#: Finite-difference step for the local (continuum, normal) derivatives, a.
+LOCAL_STEP = 1e-7
+#: Ray-angle column step, rad.
+RAY_STEP = 1e-6
+
+LEFT = np.array([-1.0, 0.0])
+RIGHT = np.array([1.0, 0.0])
+
+
+def menger_curvature(before, node, after):
+    """Discrete curvature through three points (arrays (M, 2)); > 0 for a solid bump.
+
+    ``kappa = -2 (a x b) / (|a| |b| |a + b|)`` with ``a = node - before``,
+    ``b = after - node``, for a surface walked towards +x with the solid
+    below: a ridge top (turning clockwise) has kappa > 0.
+    """
+    a = node - before
+    b = after - node
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return -2.0 * cross / (np.hypot(*a.T) * np.hypot(*b.T) * np.hypot(*(a + b).T))
+
+
+@dataclass
+class CoupledSolution:
+    """State of the coupled problem and its diagnostics."""
+
+    angles: np.ndarray          # interface segment directions + far ray, rad
+    u: np.ndarray               # (N_s, 2) displacement of the solid nodes, a
+    residual: float
+    iterations: int
+    converged: bool
+    wall_time: float
+    history: list = field(default_factory=list)
+
+
+class CoupledProblem:
+    """Liquid interface and elastic solid at one softness, layer thickness and resolution."""
+
+    def __init__(self, theta_Y, gamma_SV, softness, h_over_a, resolution,
+                 transmission="normal", dft_extent=DFT_EXTENT):
+        self.theta_Y = theta_Y
+        self.transmission = transmission
+        self.gamma_SV = gamma_SV
+        self.gamma_SL = gamma_SV - math.cos(theta_Y)
+        self.beta = float(liquid_solid_ratio(theta_Y))
+        self.softness = softness
+        self.resolution = resolution
+        self.lv_steps = np.diff(resolution.arclengths())
+        if math.isinf(h_over_a):
+            extent = HALF_SPACE_EXTENT * resolution.extent
+        else:
+            extent = max(resolution.extent, SOLID_EXTENT_IN_H * h_over_a)
+        s = replace(resolution, extent=extent, growth_ratio=resolution.solid_growth_ratio).arclengths()
+        self.x = np.concatenate([-s[:0:-1], s])
+        self.c = len(s) - 1                         # index of the contact line, x = 0
+        self.wet = self.x < 0.0
+        self.dft = np.abs(self.x) <= dft_extent
+        self.tension = np.where(self.wet, self.gamma_SL, gamma_SV)
+        self.G = influence_matrix(self.x, h_over_a, 1.0, ref_length=extent)
+        self.n_angles = len(self.lv_steps) + 1
+        self.n_solid = len(self.x)
+        coefficients = stress_coefficients(theta_Y, gamma_SV, self.wet[self.dft])
+        self.c_L, self.c_S, self.c_0 = coefficients
+
+    # -- geometry --------------------------------------------------------
+    def split(self, z):
+        return z[:self.n_angles], z[self.n_angles:].reshape(2, self.n_solid).T
+
+    def join(self, angles, u):
+        return np.concatenate([angles, u.T.ravel()])
+
+    def surface(self, u):
+        return np.column_stack([self.x + u[:, 0], u[:, 1]])
+
+    def solid_shape(self, P):
+        return SolidShape(P[self.c::-1], P[self.c:], LEFT, RIGHT)
+
+    def interface(self, P):
+        """The liquid-vapour problem on the current solid shape."""
+        return LiquidInterface(self.theta_Y, self.solid_shape(P), self.resolution)
+
+    # -- traction --------------------------------------------------------
+    def normals(self, P):
+        """Outward normal times ds/dx at every node, ``(-Z', X')`` by central differences."""
+        tangent = np.empty_like(P)
+        tangent[1:-1] = (P[2:] - P[:-2]) / (self.x[2:] - self.x[:-2])[:, None]
+        tangent[0] = (P[1] - P[0]) / (self.x[1] - self.x[0])
+        tangent[-1] = (P[-1] - P[-2]) / (self.x[-1] - self.x[-2])
+        return np.column_stack([-tangent[:, 1], tangent[:, 0]])
+
+    def stress(self, P, liquid, solid):
+        """``sigma_s`` at every solid node: DFT near the line, Laplace beyond."""
+        sigma = np.zeros(self.n_solid)
+        points = P[self.dft]
+        sigma[self.dft] = (self.c_L * domain_integral(liquid, points)
+                           + self.c_S * domain_integral(solid, points) + self.c_0)
+        far = ~self.dft
+        far[[0, -1]] = False
+        index = np.flatnonzero(far)
+        sigma[index] = self.tension[index] * menger_curvature(P[index - 1], P[index],
+                                                              P[index + 1])
+        return sigma
+
+    def traction(self, P, liquid, solid):
+        """Traction per unit undeformed length ``t = -sigma (-Z', X')``, (N_s, 2).
+
+        With vectorial transmission plus ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
+        """
+        traction = -self.stress(P, liquid, solid)[:, None] * self.normals(P)
+        if self.transmission == "vectorial":
+            traction += self.vectorial_part(P, self.depth_field(P, liquid))
+        return traction
+
+    def depth_field(self, P, liquid):
+        """``F`` at the solid nodes: the depth integral near the line, its flat limit beyond.
+
+        Beyond ``dft_extent`` F is -(1 + cos theta_Y) under the liquid and 0
+        on the dry side; with the normal stress ``gamma_SL kappa`` that makes
+        the wet surface tension ``gamma_SV + gamma`` (physics.md section 7).
+        """
+        F = np.where(self.wet, -2.0 * self.beta, 0.0)
+        tangents, normals = surface_frames(P)
+        F[self.dft] = depth_integral(self.theta_Y, liquid, P[self.dft], normals[self.dft])
+        return F
+
+    def vectorial_part(self, P, F):
+        """``-d(F t)/dx`` per unit undeformed length for a given ``F``."""
+        return vectorial_traction(self.x, F, surface_frames(P)[0])
+
+    # -- residual and Jacobian -------------------------------------------
+    def residual(self, z):
+        angles, u = self.split(z)
+        P = self.surface(u)
+        problem = self.interface(P)
+        lv, liquid = problem.liquid(angles)
+        solid = problem.solid_boundary
+        r_L = (domain_integral(liquid, lv) + self.beta * domain_integral(solid, lv)
+               - FLAT_BOUNDARY_POTENTIAL)
+        t = self.traction(P, liquid, solid)
+        r_S = u.T.ravel() / self.softness - self.G @ t.T.ravel()
+        return np.concatenate([r_L, r_S])
+
+    def _point_derivatives(self, boundary, targets, vertex_to_point, target_points, n_points):
+        """d I_D(targets) / d(all points), x and z parts, (M, n_points) each."""
+        d_dx = np.zeros((len(targets), n_points))
+        d_dz = np.zeros((len(targets), n_points))
+        d_dx[:, vertex_to_point], d_dz[:, vertex_to_point] = vertex_derivatives(boundary, targets)
+        gradient = domain_gradient(boundary, targets)
+        rows = np.arange(len(targets))
+        d_dx[rows, target_points] += gradient[:, 0]
+        d_dz[rows, target_points] += gradient[:, 1]
+        return d_dx, d_dz
+
+    def jacobian(self, z):
+        """dR/dz: points (solid nodes, then interface nodes 1..N) first, then the chain rule."""
+        angles, u = self.split(z)
+        P = self.surface(u)
+        problem = self.interface(P)
+        lv, liquid = problem.liquid(angles)
+        solid = problem.solid_boundary
+        ns, nl = self.n_solid, len(lv) - 1
+        n_points = ns + nl
+        liquid_points = np.concatenate([np.arange(self.c + 1), ns + np.arange(nl)])
+        solid_points = np.arange(ns)[::-1]
+        lv_points = np.concatenate([[self.c], ns + np.arange(nl)])
+        dft_points = np.flatnonzero(self.dft)
+
+        # interface equations
+        Lx, Lz = self._point_derivatives(liquid, lv, liquid_points, lv_points, n_points)
+        Sx, Sz = self._point_derivatives(solid, lv, solid_points, lv_points, n_points)
+        rows_x = np.zeros((nl + 1 + 2 * ns, n_points))
+        rows_z = np.zeros_like(rows_x)
+        rows_x[:nl + 1] = Lx + self.beta * Sx
+        rows_z[:nl + 1] = Lz + self.beta * Sz
+
+        # traction t = -sigma n: DFT part of sigma exact, local parts by differences
+        sigma = self.stress(P, liquid, solid)
+        normal = self.normals(P)
+        Lx, Lz = self._point_derivatives(liquid, P[dft_points], liquid_points, dft_points,
+                                         n_points)
+        Sx, Sz = self._point_derivatives(solid, P[dft_points], solid_points, dft_points,
+                                         n_points)
+        dsig_x = np.zeros((ns, n_points))
+        dsig_z = np.zeros((ns, n_points))
+        dsig_x[dft_points] = self.c_L[:, None] * Lx + self.c_S[:, None] * Sx
+        dsig_z[dft_points] = self.c_L[:, None] * Lz + self.c_S[:, None] * Sz
+        self._local_stress_derivatives(P, dsig_x, dsig_z)
+        dn = self._normal_derivatives(P)
+        dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
+        for comp in range(2):
+            dt[comp, :, 0] = -normal[:, comp, None] * dsig_x
+            dt[comp, :, 1] = -normal[:, comp, None] * dsig_z
+            for offset, (dnx, dnz) in dn.items():
+                nodes = np.arange(max(0, -offset), min(ns, ns - offset))
+                dt[comp, nodes, 0, nodes + offset] -= sigma[nodes] * dnx[comp][nodes]
+                dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
+        if self.transmission == "vectorial":
+            self._vectorial_derivatives(P, self.depth_field(P, liquid), dt)
+        dt = dt.reshape(2 * ns, 2, n_points)
+        rows_x[nl + 1:] = -self.G @ dt[:, 0]
+        rows_z[nl + 1:] = -self.G @ dt[:, 1]
+
+        # chain rule to the unknowns
+        jac = np.zeros((nl + 1 + 2 * ns, self.n_angles + 2 * ns))
+        lv_x, lv_z = rows_x[:, ns:], rows_z[:, ns:]
+        tail_x = np.cumsum(lv_x[:, ::-1], axis=1)[:, ::-1]
+        tail_z = np.cumsum(lv_z[:, ::-1], axis=1)[:, ::-1]
+        seg = angles[:-1]
+        jac[:, :nl] = self.lv_steps * (-np.sin(seg) * tail_x + np.cos(seg) * tail_z)
+        solid_x, solid_z = rows_x[:, :ns].copy(), rows_z[:, :ns].copy()
+        solid_x[:, self.c] += tail_x[:, 0]          # the interface hangs on the contact line
+        solid_z[:, self.c] += tail_z[:, 0]
+        jac[:, self.n_angles:self.n_angles + ns] = solid_x
+        jac[:, self.n_angles + ns:] = solid_z
+        jac[nl + 1:, self.n_angles:] += np.eye(2 * ns) / self.softness
+        ahead, behind = z.copy(), z.copy()
+        ahead[self.n_angles - 1] += RAY_STEP
+        behind[self.n_angles - 1] -= RAY_STEP
+        jac[:, self.n_angles - 1] = (self.residual(ahead) - self.residual(behind)) / (2 * RAY_STEP)
+        return jac
+
+    def _local_stress_derivatives(self, P, dsig_x, dsig_z):
+        """Continuum stress: d(tension kappa_j)/d(P_{j-1}, P_j, P_{j+1}) by central differences."""
+        far = ~self.dft
+        far[[0, -1]] = False
+        j = np.flatnonzero(far)
+        stencil = [P[j - 1], P[j], P[j + 1]]
+        for offset in range(3):
+            for coord, target in ((0, dsig_x), (1, dsig_z)):
+                plus = [p.copy() for p in stencil]
+                minus = [p.copy() for p in stencil]
+                plus[offset][:, coord] += LOCAL_STEP
+                minus[offset][:, coord] -= LOCAL_STEP
+                derivative = (menger_curvature(*plus) - menger_curvature(*minus)) / (2 * LOCAL_STEP)
+                target[j, j + offset - 1] += self.tension[j] * derivative
+
+    def _vectorial_derivatives(self, P, F, dt):
+        """Add d(-d(F t)/dx)/dP with F frozen (tangents only), by coloured central differences.
+
+        A node's tangent depends on its two neighbours, and the traction on
+        the neighbours' tangents: perturbing every fifth node at once keeps
+        the columns apart.  The dependence of F on the shape is left out of
+        the Jacobian (an inexact Newton; the residual is exact).
+        """
+        ns = self.n_solid
+        for colour in range(5):
+            nodes = np.arange(colour, ns, 5)
+            for coord in range(2):
+                plus, minus = P.copy(), P.copy()
+                plus[nodes, coord] += LOCAL_STEP
+                minus[nodes, coord] -= LOCAL_STEP
+                change = (self.vectorial_part(plus, F) - self.vectorial_part(minus, F)) / (
+                    2 * LOCAL_STEP)
+                owner = np.clip(np.round((np.arange(ns) - colour) / 5.0) * 5 + colour, 0, ns - 1)
+                owner = owner.astype(int)
+                near = np.abs(np.arange(ns) - owner) <= 2
+                rows = np.flatnonzero(near)
+                for comp in range(2):
+                    dt[comp, rows, coord, owner[rows]] += change[rows, comp]
+
+    def _normal_derivatives(self, P):
+        """d(normal_j)/d(P_{j+offset}) for the central-difference normals: {offset: (d/dx, d/dz)}."""
+        ns = self.n_solid
+        width = np.empty(ns)
+        width[1:-1] = self.x[2:] - self.x[:-2]
+        width[0] = self.x[1] - self.x[0]
+        width[-1] = self.x[-1] - self.x[-2]
+        inv = 1.0 / width
+        zero = np.zeros(ns)
+        # normal = (-T_z, T_x); T = (P_{j+1} - P_{j-1}) / width (one-sided at the ends)
+        plus = inv.copy()
+        minus = -inv.copy()
+        own = np.zeros(ns)
+        own[0], own[-1] = -inv[0], inv[-1]
+        plus[-1], minus[0] = 0.0, 0.0
+        out = {}
+        for offset, weight in ((1, plus), (-1, minus), (0, own)):
+            # d normal / d x_p = (0, weight); d normal / d z_p = (-weight, 0)
+            out[offset] = ((zero, weight), (-weight, zero))
+        return out
+
+    # -- solve -------------------------------------------------------------
+    def solve(self, z0):
+        """Newton with backtracking on the 2-norm of the residual; never raises.
+
+        The LU factors of a Jacobian are reused (chord steps) while they
+        reduce the residual at least fourfold per step, then refreshed.
+        """
+        start = time.perf_counter()
+        z = np.array(z0, dtype=float)
+        r = self.residual(z)
+        norm = np.max(np.abs(r))
+        history = [norm]
+        iterations = 0
+        tolerance = self.resolution.tolerance
+        factors = None
+        while norm > tolerance and iterations < self.resolution.max_iterations:
+            iterations += 1
+            fresh = factors is None
+            if fresh:
+                factors = lu_factor(self.jacobian(z))
+            step = lu_solve(factors, -r)
+            angle_step = np.max(np.abs(step[:self.n_angles]))
+            if angle_step > 0.3:
+                step *= 0.3 / angle_step
+            length = 1.0
+            merit = np.linalg.norm(r)
+            while True:
+                trial = z + length * step
+                trial_r = self.residual(trial)
+                trial_merit = np.linalg.norm(trial_r)
+                if trial_merit < (1 - 1e-4 * length) * merit or length < 1e-3:
+                    break
+                length *= 0.5
+            if not fresh and trial_merit > 0.25 * merit:
+                factors = None           # a stale Jacobian: refresh it, retry from z
+                continue
+            z, r = trial, trial_r
+            norm = np.max(np.abs(r))
+            history.append(norm)
+            if len(history) > STAGNATION and norm > 0.5 * min(history[-STAGNATION - 1:-1]):
+                break
+        angles, u = self.split(z)
+        return CoupledSolution(angles, u, float(norm), iterations, bool(norm <= tolerance),
+                               time.perf_counter() - start, history)
+
+    def rigid_start(self):
+        """Initial state: the equilibrium interface on the undeformed solid, u = 0."""
+        u = np.zeros((self.n_solid, 2))
+        problem = self.interface(self.surface(u))
+        rigid = problem.solve(problem.straight(self.theta_Y))
+        angles = np.concatenate([np.arctan2(*np.diff(rigid.lv, axis=0).T[::-1]),
+                                 [rigid.far_angle]])
+        return self.join(angles, u)
+
+
+def contact_angles(problem, solution, ell):
+    """theta_L, theta_S, theta_SL, theta_SV measured on chords of arclength ``ell``."""
+    P = problem.surface(solution.u)
+    solid = problem.solid_shape(P)
+    return geometry.contact_angles(solid.wet, solid.wet_direction, solid.dry,
+                                   solid.dry_direction,
+                                   geometry.direction(solution.angles[-1]), ell)
+
+
+#: Continuation in softness: first softness, first step and smallest step (decades).
+CONTINUATION_START = 1e-2
+CONTINUATION_STEP = 0.5
+CONTINUATION_MIN_STEP = 1.0 / 32.0
+#: Newton gives up on a continuation step when the residual has not halved
+#: over this many iterations (the step is then halved).
+STAGNATION = 8
+
+
+def solve_with_continuation(problem, target_softness, z_start=None):
+    """Solve at ``target_softness`` by continuation in log-softness from the rigid state.
+
+    Steps double after easy solves and halve after a failed one, restarting
+    from the last converged state with a secant predictor in log-softness.
+    Sets ``problem.softness``; returns ``(solution, steps)``, the solution
+    flagged converged or not (never raised).
+    """
+    start = time.perf_counter()
+    fallback = problem.rigid_start() if z_start is None else z_start
+    log_target = math.log10(target_softness)
+    log_s = min(math.log10(CONTINUATION_START), log_target)
+    step = CONTINUATION_STEP
+    converged = []            # the last two converged (log softness, state)
+    steps = 0
+    while True:
+        problem.softness = 10.0 ** log_s
+        solution = problem.solve(_predict(converged, log_s, fallback))
+        steps += 1
+        if solution.converged:
+            converged = (converged + [(log_s, problem.join(solution.angles, solution.u))])[-2:]
+            if log_s >= log_target:
+                break
+            if solution.iterations <= 5:
+                step = min(2.0 * step, CONTINUATION_STEP)
+        elif not converged or step <= CONTINUATION_MIN_STEP:
+            break
+        else:
+            step *= 0.5
+        log_s = min(converged[-1][0] + step, log_target)
+    solution.wall_time = time.perf_counter() - start
+    return solution, steps
+
+
+def _predict(converged, log_s, fallback):
+    """Secant extrapolation in log-softness of the last two converged states."""
+    if not converged:
+        return fallback
+    if len(converged) == 1:
+        return converged[-1][1]
+    (log_0, z_0), (log_1, z_1) = converged
+    return z_1 + (z_1 - z_0) * (log_s - log_1) / (log_1 - log_0)
