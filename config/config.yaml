@@ -21,14 +21,38 @@ studies:
     gamma_SV: [1.0]
     substrate:
       kind: elastic
-      softness: {logspace: [-2, 3, 41]}
+      softness: {logspace: [-2, 3, 31]}
       h_over_a: [1000]
       transmission: [normal, vectorial]
+  fig4_dft:
+    description: the same transition from the coupled DFT-elasticity numerics (Figs. 2 and 4)
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    substrate:
+      kind: elastic
+      softness: {logspace: [-2, 3, 16]}
+      h_over_a: [1000]
+      transmission: [normal, vectorial]
+  fig1:
+    description: interface profiles, rigid (a), soft (b) and very soft, gamma/(E h) > 1 (c)
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    substrate:
+      kind: elastic
+      softness: [0.01, 3.0, 100.0]
+      h_over_a: [30]
+      transmission: [normal]
 
 figures:
-  fig2_liquid_vs_solid_angle: {study: fig2}
-  fig4_angles_vs_softness: {study: fig4}
+  fig1_profiles: {studies: [fig1]}
+  fig2_liquid_vs_solid_angle: {studies: [fig2, fig4_dft]}
+  fig4_angles_vs_softness: {studies: [fig4, fig4_dft]}
 
 tables:
-  limits: {study: fig4}
-  fig2_dft_vs_eq3: {study: fig2}
+  limits: {studies: [fig4, fig4_dft]}
+  fig2_dft_vs_eq3: {studies: [fig2]}
+  fig4_dft_vs_analytic: {studies: [fig4_dft]}

@@ -29,10 +29,17 @@ TINY = {
         "fig4": {"models": ["analytic"], "theta_Y": [0.96], "gamma_SV": [1.0],
                  "substrate": {"kind": "elastic", "softness": {"logspace": [-2, 3, 3]},
                                "h_over_a": [1000], "transmission": ["normal", "vectorial"]}},
+        "fig4_dft": {"models": ["dft"], "theta_Y": [0.96], "gamma_SV": [1.0],
+                     "resolution": "coarse",
+                     "substrate": {"kind": "elastic", "softness": [0.1, 3.0], "h_over_a": [100],
+                                   "transmission": ["normal"]}},
     },
-    "figures": {"fig2_liquid_vs_solid_angle": {"study": "fig2"},
-                "fig4_angles_vs_softness": {"study": "fig4"}},
-    "tables": {"limits": {"study": "fig4"}, "fig2_dft_vs_eq3": {"study": "fig2"}},
+    "figures": {"fig1_profiles": {"studies": ["fig4_dft"]},
+                "fig2_liquid_vs_solid_angle": {"studies": ["fig2", "fig4_dft"]},
+                "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]}},
+    "tables": {"limits": {"studies": ["fig4", "fig4_dft"]},
+               "fig2_dft_vs_eq3": {"studies": ["fig2"]},
+               "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]}},
 }
 
 
@@ -87,6 +94,19 @@ def test_study_with_two_models_marks_what_a_model_does_not_define(workdir):
     assert (ds.converged == 1).all()
 
 
+def test_coupled_cases_carry_the_solid_and_the_fitted_closure(workdir):
+    case = io.open_case(next((workdir / "results" / "cases").glob("dft*elastic*_s3_*.nc")))
+    assert int(case.converged.squeeze()) == 1
+    for name in ("u_x", "u_z", "t_x", "t_z", "x_solid"):
+        assert case[name].dims == ("solid",) and "units" in case[name].attrs
+    assert float(case.ridge_height.squeeze()) > 0.5
+    assert float(case.theta_S.squeeze()) < math.pi - 0.2
+    rows = (workdir / "results" / "tables" / "fig4_dft_vs_analytic.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    k_fit = {float(dict(zip(header, r.split(",")))["k_fit"]) for r in rows[1:]}
+    assert len(k_fit) == 1 and 0.01 < k_fit.pop() < 10
+
+
 def test_case_file_follows_the_contract(workdir):
     case = io.open_case(next((workdir / "results" / "cases").glob("analytic*rigid_tS2.5.nc")))
     for coord in ("theta_Y", "gamma_SV", "softness", "h_over_a", "transmission", "model"):
@@ -98,7 +118,7 @@ def test_case_file_follows_the_contract(workdir):
 
 
 def test_figures_and_table_are_written(workdir):
-    for name in ("fig2_liquid_vs_solid_angle", "fig4_angles_vs_softness"):
+    for name in ("fig1_profiles", "fig2_liquid_vs_solid_angle", "fig4_angles_vs_softness"):
         for suffix in (".pdf", ".png"):
             path = workdir / "results" / "figures" / f"{name}{suffix}"
             assert path.stat().st_size > 10_000

@@ -29,7 +29,7 @@ Continuation in softness from the rigid solution gives the initial guesses.
 
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
@@ -40,17 +40,28 @@ from wetsim.elastic import influence_matrix
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
-from wetsim.transmission import depth_integral, surface_frames, vectorial_traction
+from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
 
 #: Solid nodes extend to this many layer thicknesses (the layer response
 #: decays like exp(-0.74 |x|/h)), and at least to the interface extent.
 SOLID_EXTENT_IN_H = 12.0
 #: Half-space: solid extent in units of the interface extent (gauge point).
 HALF_SPACE_EXTENT = 10.0
-#: DFT stress where the solid nodes resolve a (physics.md section 7), a.
+#: DFT stress where the solid nodes resolve a (physics.md section 7): within
+#: this distance of the line (a) and where the node spacing is at most
+#: DFT_MAX_SPACING (a); the continuum Laplace stress elsewhere.
 DFT_EXTENT = 6.0
+DFT_MAX_SPACING = 0.25
+#: Beyond the DFT region only the solid's self-interaction (its curvature
+#: term) takes the continuum form; the interaction with the distant liquid
+#: (dry side) or vapour (wet side) stays exact out to this distance, a.
+NEAR_FIELD_EXTENT = 50.0
 #: Finite-difference step for the local (continuum, normal) derivatives, a.
 LOCAL_STEP = 1e-7
+#: Depth quadrature of F in the coupled solver (81 nodes; F to about 1e-5).
+DEPTH_RULE = depth_rule(order=4, near_panels=8, cut_doublings=6)
+#: Solid nodes per block when the depth-line derivatives are contracted.
+DEPTH_CHUNK = 16
 #: Ray-angle column step, rad.
 RAY_STEP = 1e-6
 
@@ -88,9 +99,10 @@ class CoupledProblem:
     """Liquid interface and elastic solid at one softness, layer thickness and resolution."""
 
     def __init__(self, theta_Y, gamma_SV, softness, h_over_a, resolution,
-                 transmission="normal", dft_extent=DFT_EXTENT):
+                 transmission="normal", horizontal_displacement=False, dft_extent=DFT_EXTENT):
         self.theta_Y = theta_Y
         self.transmission = transmission
+        self.horizontal_displacement = horizontal_displacement
         self.gamma_SV = gamma_SV
         self.gamma_SL = gamma_SV - math.cos(theta_Y)
         self.beta = float(liquid_solid_ratio(theta_Y))
@@ -101,17 +113,22 @@ class CoupledProblem:
             extent = HALF_SPACE_EXTENT * resolution.extent
         else:
             extent = max(resolution.extent, SOLID_EXTENT_IN_H * h_over_a)
-        s = replace(resolution, extent=extent, growth_ratio=resolution.solid_growth_ratio).arclengths()
+        s = resolution.arclengths(resolution.solid_growth_ratio, extent, capped_until=dft_extent,
+                                  cap=DFT_MAX_SPACING)
         self.x = np.concatenate([-s[:0:-1], s])
         self.c = len(s) - 1                         # index of the contact line, x = 0
         self.wet = self.x < 0.0
-        self.dft = np.abs(self.x) <= dft_extent
+        gaps = np.diff(self.x)
+        spacing = np.maximum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
+        self.dft = (np.abs(self.x) <= dft_extent) & (spacing <= DFT_MAX_SPACING)
         self.tension = np.where(self.wet, self.gamma_SL, gamma_SV)
         self.G = influence_matrix(self.x, h_over_a, 1.0, ref_length=extent)
         self.n_angles = len(self.lv_steps) + 1
         self.n_solid = len(self.x)
-        coefficients = stress_coefficients(theta_Y, gamma_SV, self.wet[self.dft])
-        self.c_L, self.c_S, self.c_0 = coefficients
+        self.field = np.abs(self.x) <= max(NEAR_FIELD_EXTENT, dft_extent)
+        self.laplace = ~self.dft
+        self.laplace[[0, -1]] = False
+        self.c_L, self.c_S, self.c_0 = self._field_coefficients()
 
     # -- geometry --------------------------------------------------------
     def split(self, z):
@@ -121,7 +138,11 @@ class CoupledProblem:
         return np.concatenate([angles, u.T.ravel()])
 
     def surface(self, u):
-        return np.column_stack([self.x + u[:, 0], u[:, 1]])
+        """Deformed surface nodes: heights ``u_z`` over the material ``x`` (the paper's
+        model), moved by ``u_x`` too when ``horizontal_displacement``."""
+        if self.horizontal_displacement:
+            return np.column_stack([self.x + u[:, 0], u[:, 1]])
+        return np.column_stack([self.x, u[:, 1]])
 
     def solid_shape(self, P):
         return SolidShape(P[self.c::-1], P[self.c:], LEFT, RIGHT)
@@ -129,6 +150,24 @@ class CoupledProblem:
     def interface(self, P):
         """The liquid-vapour problem on the current solid shape."""
         return LiquidInterface(self.theta_Y, self.solid_shape(P), self.resolution)
+
+    def _field_coefficients(self):
+        """``sigma = c_L I_L + c_S I_S + c_0 (+ tension kappa)`` on the field nodes.
+
+        DFT nodes: eq. (hap).  Beyond, eq. (hap) is rewritten exactly as the
+        solid's self term ``-gamma_side (I_S - 8/3)`` (which becomes
+        ``gamma_side kappa``) plus ``-beta I_L`` (dry) or ``-(1 - beta) I_V``
+        with ``I_V = 16/3 - I_L - I_S`` (wet): only the self term changes.
+        """
+        wet = self.wet[self.field]
+        dft = self.dft[self.field]
+        c_L, c_S, c_0 = stress_coefficients(self.theta_Y, self.gamma_SV, wet)
+        vapour = 1.0 - self.beta
+        near_L = np.where(wet, vapour, -self.beta)
+        near_S = np.where(wet, vapour, 0.0)
+        near_0 = np.where(wet, -2.0 * vapour * FLAT_BOUNDARY_POTENTIAL, 0.0)  # -(1-beta) 16/3
+        return (np.where(dft, c_L, near_L), np.where(dft, c_S, near_S),
+                np.where(dft, c_0, near_0))
 
     # -- traction --------------------------------------------------------
     def normals(self, P):
@@ -142,14 +181,12 @@ class CoupledProblem:
     def stress(self, P, liquid, solid):
         """``sigma_s`` at every solid node: DFT near the line, Laplace beyond."""
         sigma = np.zeros(self.n_solid)
-        points = P[self.dft]
-        sigma[self.dft] = (self.c_L * domain_integral(liquid, points)
-                           + self.c_S * domain_integral(solid, points) + self.c_0)
-        far = ~self.dft
-        far[[0, -1]] = False
-        index = np.flatnonzero(far)
-        sigma[index] = self.tension[index] * menger_curvature(P[index - 1], P[index],
-                                                              P[index + 1])
+        points = P[self.field]
+        sigma[self.field] = (self.c_L * domain_integral(liquid, points)
+                             + self.c_S * domain_integral(solid, points) + self.c_0)
+        index = np.flatnonzero(self.laplace)
+        sigma[index] += self.tension[index] * menger_curvature(P[index - 1], P[index],
+                                                               P[index + 1])
         return sigma
 
     def traction(self, P, liquid, solid):
@@ -165,13 +202,14 @@ class CoupledProblem:
     def depth_field(self, P, liquid):
         """``F`` at the solid nodes: the depth integral near the line, its flat limit beyond.
 
-        Beyond ``dft_extent`` F is -(1 + cos theta_Y) under the liquid and 0
+        Beyond ``NEAR_FIELD_EXTENT`` F is -(1 + cos theta_Y) under the liquid and 0
         on the dry side; with the normal stress ``gamma_SL kappa`` that makes
         the wet surface tension ``gamma_SV + gamma`` (physics.md section 7).
         """
         F = np.where(self.wet, -2.0 * self.beta, 0.0)
         tangents, normals = surface_frames(P)
-        F[self.dft] = depth_integral(self.theta_Y, liquid, P[self.dft], normals[self.dft])
+        F[self.field] = depth_integral(self.theta_Y, liquid, P[self.field], normals[self.field],
+                                       DEPTH_RULE)
         return F
 
     def vectorial_part(self, P, F):
@@ -214,7 +252,7 @@ class CoupledProblem:
         liquid_points = np.concatenate([np.arange(self.c + 1), ns + np.arange(nl)])
         solid_points = np.arange(ns)[::-1]
         lv_points = np.concatenate([[self.c], ns + np.arange(nl)])
-        dft_points = np.flatnonzero(self.dft)
+        field_points = np.flatnonzero(self.field)
 
         # interface equations
         Lx, Lz = self._point_derivatives(liquid, lv, liquid_points, lv_points, n_points)
@@ -227,14 +265,14 @@ class CoupledProblem:
         # traction t = -sigma n: DFT part of sigma exact, local parts by differences
         sigma = self.stress(P, liquid, solid)
         normal = self.normals(P)
-        Lx, Lz = self._point_derivatives(liquid, P[dft_points], liquid_points, dft_points,
+        Lx, Lz = self._point_derivatives(liquid, P[field_points], liquid_points, field_points,
                                          n_points)
-        Sx, Sz = self._point_derivatives(solid, P[dft_points], solid_points, dft_points,
+        Sx, Sz = self._point_derivatives(solid, P[field_points], solid_points, field_points,
                                          n_points)
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))
-        dsig_x[dft_points] = self.c_L[:, None] * Lx + self.c_S[:, None] * Sx
-        dsig_z[dft_points] = self.c_L[:, None] * Lz + self.c_S[:, None] * Sz
+        dsig_x[field_points] = self.c_L[:, None] * Lx + self.c_S[:, None] * Sx
+        dsig_z[field_points] = self.c_L[:, None] * Lz + self.c_S[:, None] * Sz
         self._local_stress_derivatives(P, dsig_x, dsig_z)
         dn = self._normal_derivatives(P)
         dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
@@ -247,6 +285,7 @@ class CoupledProblem:
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
             self._vectorial_derivatives(P, self.depth_field(P, liquid), dt)
+            self._depth_derivatives(P, liquid, liquid_points, dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[nl + 1:] = -self.G @ dt[:, 0]
         rows_z[nl + 1:] = -self.G @ dt[:, 1]
@@ -261,7 +300,8 @@ class CoupledProblem:
         solid_x, solid_z = rows_x[:, :ns].copy(), rows_z[:, :ns].copy()
         solid_x[:, self.c] += tail_x[:, 0]          # the interface hangs on the contact line
         solid_z[:, self.c] += tail_z[:, 0]
-        jac[:, self.n_angles:self.n_angles + ns] = solid_x
+        if self.horizontal_displacement:
+            jac[:, self.n_angles:self.n_angles + ns] = solid_x
         jac[:, self.n_angles + ns:] = solid_z
         jac[nl + 1:, self.n_angles:] += np.eye(2 * ns) / self.softness
         ahead, behind = z.copy(), z.copy()
@@ -272,9 +312,7 @@ class CoupledProblem:
 
     def _local_stress_derivatives(self, P, dsig_x, dsig_z):
         """Continuum stress: d(tension kappa_j)/d(P_{j-1}, P_j, P_{j+1}) by central differences."""
-        far = ~self.dft
-        far[[0, -1]] = False
-        j = np.flatnonzero(far)
+        j = np.flatnonzero(self.laplace)
         stencil = [P[j - 1], P[j], P[j + 1]]
         for offset in range(3):
             for coord, target in ((0, dsig_x), (1, dsig_z)):
@@ -308,6 +346,53 @@ class CoupledProblem:
                 rows = np.flatnonzero(near)
                 for comp in range(2):
                     dt[comp, rows, coord, owner[rows]] += change[rows, comp]
+
+    def _depth_derivatives(self, P, liquid, liquid_points, dt):
+        """Add the part of d(-d(F t)/dx)/dY that comes from F's dependence on the shapes.
+
+        ``F_j = -beta sum_q w_q I_L(P_j - z_q n_j)``: boundary motion of the
+        liquid (vertex derivatives at the depth points), translation with
+        ``P_j`` and rotation of the unit normal ``n_j`` (which depends on
+        ``P_(j-1), P_j, P_(j+1)``: coloured central differences).
+        """
+        ns, n_points = self.n_solid, dt.shape[-1]
+        depths, weights = DEPTH_RULE
+        _, normals = surface_frames(P)
+        nodes = np.flatnonzero(self.field)
+        dF = np.zeros((ns, 2, n_points))
+        normal_pull = np.zeros((ns, 2))   # dF_j / d n_j
+        for chunk in np.array_split(nodes, max(1, len(nodes) // DEPTH_CHUNK)):
+            targets = (P[chunk, None, :] - depths[None, :, None] * normals[chunk, None, :])
+            targets = targets.reshape(-1, 2)
+            vx, vz = vertex_derivatives(liquid, targets)
+            shape = (len(chunk), len(depths), -1)
+            dF[chunk[:, None], 0, liquid_points[None, :]] = -self.beta * np.einsum(
+                "cqv,q->cv", vx.reshape(shape), weights)
+            dF[chunk[:, None], 1, liquid_points[None, :]] = -self.beta * np.einsum(
+                "cqv,q->cv", vz.reshape(shape), weights)
+            gradient = domain_gradient(liquid, targets).reshape(len(chunk), len(depths), 2)
+            dF[chunk, :, chunk] += -self.beta * np.einsum("cqk,q->ck", gradient, weights)
+            normal_pull[chunk] = self.beta * np.einsum("cqk,q->ck", gradient, weights * depths)
+        for colour in range(3):
+            moved = np.arange(colour, ns, 3)
+            for coord in range(2):
+                plus, minus = P.copy(), P.copy()
+                plus[moved, coord] += LOCAL_STEP
+                minus[moved, coord] -= LOCAL_STEP
+                change = (surface_frames(plus)[1] - surface_frames(minus)[1]) / (2 * LOCAL_STEP)
+                for j in nodes:
+                    for k in (j - 1, j, j + 1):
+                        if 0 <= k < ns and k % 3 == colour:
+                            dF[j, coord, k] += normal_pull[j] @ change[j]
+        # -d(F t)/dx by central differences: node j feels F at j-1 and j+1
+        tangents = surface_frames(P)[0]
+        width = np.empty(ns)
+        width[1:-1] = self.x[2:] - self.x[:-2]
+        for j in range(1, ns - 1):
+            for k, sign in ((j + 1, -1.0), (j - 1, 1.0)):
+                if self.field[k]:
+                    for comp in range(2):
+                        dt[comp, j] += sign * tangents[k, comp] * dF[k] / width[j]
 
     def _normal_derivatives(self, P):
         """d(normal_j)/d(P_{j+offset}) for the central-difference normals: {offset: (d/dx, d/dz)}."""

@@ -1,8 +1,9 @@
-"""The paper's figures, drawn from study datasets.
+"""The paper's figures, drawn from study datasets (and case files for the profiles).
 
-Each figure function takes the study dataset and the output paths.  Only
-converged cases are drawn as results; a case that did not converge is shown
-as a grey cross labelled so, never as a result.
+Each figure function takes the list of study datasets, the list of case
+files (opened) and the output paths.  Only converged cases are drawn as
+results; a case that did not converge is shown as a grey cross labelled
+so, never as a result.
 """
 
 import itertools
@@ -21,15 +22,21 @@ STYLE = {  # (model, transmission) -> line / marker style
     ("analytic", "normal"): dict(color="C0", ls="-", marker=None),
     ("analytic", "vectorial"): dict(color="C3", ls="--", marker=None),
     ("dft", "none"): dict(color="C1", ls="none", marker="D"),
+    ("dft", "normal"): dict(color="C0", ls="none", marker="s"),
+    ("dft", "vectorial"): dict(color="C3", ls="none", marker="o"),
 }
-LABELS = {("analytic", "none"): "eq. 3", ("dft", "none"): "DFT, rigid wedge"}
+LABELS = {("analytic", "none"): "eq. 3", ("dft", "none"): "DFT, rigid wedge",
+          ("dft", "normal"): "DFT + elasticity", ("dft", "vectorial"): "DFT + elasticity"}
 
 
 def _series(ds, x):
-    """Yield (label parts, selection) for every combination of the dims other than ``x``."""
+    """Yield (selection, varying) for every combination of the dims other than ``x``
+    that holds at least one case."""
     others = [d for d in ds.dims if d != x]
     for values in itertools.product(*(ds[d].values for d in others)):
         selection = dict(zip(others, values))
+        if not np.isfinite(ds.theta_L.sel(selection).values).any():
+            continue
         varying = {d: v for d, v in selection.items() if ds.sizes[d] > 1}
         yield selection, varying
 
@@ -44,14 +51,18 @@ def _label(selection, varying):
 
 
 def _plot_series(ax, x, y, converged, style, label):
-    ok = converged.astype(bool) & np.isfinite(x) & np.isfinite(y)
+    ok = (converged == 1) & np.isfinite(x) & np.isfinite(y)
     kwargs = dict(color=style["color"], ls=style["ls"] if style["marker"] is None else "none",
-                  marker=style["marker"], mfc="white")
+                  marker=style["marker"], mfc="white", ms=5)
     ax.plot(x[ok], y[ok], label=label, **kwargs)
-    bad = ~converged.astype(bool) & np.isfinite(x)
+    bad = (converged == 0) & np.isfinite(x)
     if bad.any():
         ax.plot(x[bad], np.where(np.isfinite(y[bad]), y[bad], np.nan), "x", color="0.5",
                 label=f"{label}: not converged ({bad.sum()})")
+
+
+def _style(selection):
+    return STYLE[(selection["model"], selection["transmission"])]
 
 
 def _save(fig, paths):
@@ -60,52 +71,69 @@ def _save(fig, paths):
     plt.close(fig)
 
 
-def fig2_liquid_vs_solid_angle(ds, paths):
-    """Paper Fig. 2: liquid angle theta_L against the solid angle theta_S (rigid wedges)."""
-    fig, ax = plt.subplots(figsize=(5.0, 4.0), layout="constrained")
-    for selection, varying in _series(ds, "substrate_angle"):
-        sub = ds.sel(selection)
-        style = STYLE.get((selection["model"], selection["transmission"]),
-                          dict(color="C2", ls="none", marker="s"))
-        _plot_series(ax, sub.theta_S.values, sub.theta_L.values, sub.converged.values, style,
-                     _label(selection, varying))
-    for theta_Y in ds.theta_Y.values:
-        ax.axhline(theta_Y, color="0.6", lw=0.8, ls=":")
-        ax.annotate(f"Young, theta_Y = {theta_Y:.3g}", (ds.theta_S.min(), theta_Y),
-                    xytext=(2, 2), textcoords="offset points", fontsize=7, color="0.4")
+def _is_rigid(ds):
+    return bool((ds.softness == 0).all())
+
+
+def fig2_liquid_vs_solid_angle(datasets, cases, paths):
+    """Paper Fig. 2: theta_L against theta_S: rigid wedges (eq. 3, DFT) and the coupled
+    numerics, theta_L against the theta_S measured at ``measure_distance``."""
+    fig, ax = plt.subplots(figsize=(5.2, 4.2), layout="constrained")
+    for ds in datasets:
+        x_dim = "substrate_angle" if _is_rigid(ds) else "softness"
+        for selection, varying in _series(ds, x_dim):
+            sub = ds.sel(selection)
+            label = _label(selection, varying if _is_rigid(ds) else
+                           {k: v for k, v in varying.items() if k != "softness"})
+            if not _is_rigid(ds):
+                if selection["model"] != "dft":
+                    continue
+                label += r", $\theta_S$ at $\ell$"
+            _plot_series(ax, sub.theta_S.values, sub.theta_L.values, sub.converged.values,
+                         _style(selection), label)
+    theta_Y = sorted({float(v) for ds in datasets for v in ds.theta_Y.values})
+    for value in theta_Y:
+        ax.axhline(value, color="0.6", lw=0.8, ls=":")
+        ax.annotate(rf"Young, $\theta_Y$ = {value:.3g}", (math.pi, value), ha="right",
+                    xytext=(0, 3), textcoords="offset points", fontsize=7, color="0.4")
     ax.set_xlabel(r"solid angle $\theta_S$ (rad)")
     ax.set_ylabel(r"liquid angle $\theta_L$ (rad)")
-    ax.set_title("Liquid angle selected by a solid wedge", fontsize=10)
+    ax.set_title("Liquid angle selected by the solid angle", fontsize=10)
     ax.legend(fontsize=7)
     _save(fig, paths)
 
 
-def fig4_angles_vs_softness(ds, paths):
+def fig4_angles_vs_softness(datasets, cases, paths):
     """Paper Fig. 4: theta_L and theta_S against softness gamma/(E a)."""
-    fig, ax = plt.subplots(figsize=(6.0, 4.2), layout="constrained")
-    finite = ds.sel(softness=ds.softness[np.isfinite(ds.softness) & (ds.softness > 0)])
-    for selection, varying in _series(finite, "softness"):
-        sub = finite.sel(selection)
-        style = STYLE.get((selection["model"], selection["transmission"]),
-                          dict(color="C2", ls="none", marker="o"))
-        label = _label(selection, varying)
-        x = sub.softness.values
-        _plot_series(ax, x, sub.theta_L.values, sub.converged.values, style,
-                     r"$\theta_L$ " + label)
-        _plot_series(ax, x, sub.theta_S.values, sub.converged.values,
-                     {**style, "color": _darker(style["color"])}, r"$\theta_S$ " + label)
-    for theta_Y, gamma_SV in itertools.product(ds.theta_Y.values, ds.gamma_SV.values):
+    fig, ax = plt.subplots(figsize=(6.2, 4.4), layout="constrained")
+    lows, highs = [], []
+    for ds in datasets:
+        finite = ds.sel(softness=ds.softness[np.isfinite(ds.softness) & (ds.softness > 0)])
+        lows.append(float(finite.softness.min()))
+        highs.append(float(finite.softness.max()))
+        for selection, varying in _series(finite, "softness"):
+            sub = finite.sel(selection)
+            style = _style(selection)
+            label = _label(selection, varying)
+            x = sub.softness.values
+            _plot_series(ax, x, sub.theta_L.values, sub.converged.values, style,
+                         r"$\theta_L$ " + label)
+            _plot_series(ax, x, sub.theta_S.values, sub.converged.values,
+                         {**style, "color": _darker(style["color"])}, r"$\theta_S$ " + label)
+    pairs = {(float(t), float(g)) for ds in datasets
+             for t, g in itertools.product(ds.theta_Y.values, ds.gamma_SV.values)}
+    for theta_Y, gamma_SV in sorted(pairs):
         ax.axhline(theta_Y, color="0.6", lw=0.8, ls=":")
         ax.axhline(math.pi, color="0.6", lw=0.8, ls=":")
+        ax.annotate("Young", (min(lows), theta_Y), va="bottom", fontsize=7, color="0.4")
         try:
             theta_L, theta_S = wedge.neumann_angles(theta_Y, gamma_SV)
         except ValueError:
             continue
         ax.axhline(theta_L, color="C0", lw=0.8, ls=":")
         ax.axhline(theta_S, color="C0", lw=0.8, ls=":")
-        ax.annotate("Neumann", (finite.softness.max(), theta_L), ha="right", va="bottom",
-                    fontsize=7, color="C0")
-        ax.annotate("Young", (finite.softness.min(), theta_Y), va="bottom", fontsize=7, color="0.4")
+        ax.annotate("Neumann", (max(highs), theta_L), ha="right", va="bottom", fontsize=7,
+                    color="C0")
     ax.set_xscale("log")
     ax.set_xlabel(r"softness $\gamma/(E a)$")
     ax.set_ylabel("angle (rad)")
@@ -115,12 +143,49 @@ def fig4_angles_vs_softness(ds, paths):
     _save(fig, paths)
 
 
+def fig1_profiles(datasets, cases, paths):
+    """Paper Fig. 1: the interfaces near the contact line, from rigid to very soft.
+
+    One panel per converged elastic DFT case (by softness): liquid-vapour
+    interface, wet and dry solid; the window scales with the ridge height.
+    """
+    shown = sorted((c for c in cases if float(c.softness.values[0]) > 0
+                    and int(c.converged.squeeze()) == 1),
+                   key=lambda c: float(c.softness.values[0]))
+    fig, axes = plt.subplots(1, max(1, len(shown)), figsize=(3.3 * max(1, len(shown)), 3.4),
+                             layout="constrained", squeeze=False)
+    for ax, case in zip(axes[0], shown):
+        ridge = float(case.ridge_height.squeeze())
+        width = max(6.0, 3.0 * ridge)
+        ax.fill_between(case.dry_x, case.dry_z, -width, color="0.85", lw=0)
+        ax.fill_between(case.wet_x[::-1], case.wet_z[::-1], -width, color="0.85", lw=0)
+        ax.fill(np.concatenate([case.lv_x, case.wet_x[::-1]]),
+                np.concatenate([case.lv_z, case.wet_z[::-1]]), color="#cfe3f6", lw=0)
+        ax.plot(case.lv_x, case.lv_z, color="C0", lw=1.2, label="liquid-vapour")
+        ax.plot(case.wet_x, case.wet_z, color="k", lw=1.2, label="wet solid")
+        ax.plot(case.dry_x, case.dry_z, color="0.4", lw=1.2, label="dry solid")
+        ax.set_xlim(-width, width)
+        ax.set_ylim(-0.6 * width + ridge / 2, 0.6 * width + ridge / 2)
+        ax.set_aspect("equal")
+        s, h = float(case.softness.values[0]), float(case.h_over_a.values[0])
+        ax.set_title(rf"$\gamma/Ea$ = {s:g}, $h/a$ = {h:g}, $\gamma/Eh$ = {s / h:.2g}",
+                     fontsize=8)
+        ax.annotate(rf"$\theta_L$ = {float(case.theta_L.squeeze()):.3f}, "
+                    rf"$\theta_S$ = {float(case.theta_S.squeeze()):.3f}",
+                    (0.03, 0.04), xycoords="axes fraction", fontsize=7)
+        ax.set_xlabel("x / a")
+    axes[0, 0].set_ylabel("z / a")
+    axes[0, 0].legend(fontsize=6, loc="upper right")
+    _save(fig, paths)
+
+
 def _darker(color):
     r, g, b = matplotlib.colors.to_rgb(color)
     return (0.55 * r, 0.55 * g, 0.55 * b)
 
 
 FIGURES = {
+    "fig1_profiles": fig1_profiles,
     "fig2_liquid_vs_solid_angle": fig2_liquid_vs_solid_angle,
     "fig4_angles_vs_softness": fig4_angles_vs_softness,
 }

@@ -49,18 +49,27 @@ class Resolution:
                 raise ParameterError(f"resolution.{name} = {getattr(self, name)!r} is outside "
                                      f"the allowed range {allowed[name]}")
 
-    def arclengths(self):
-        """Node arclengths ``s_0 = 0 < s_1 < ... <= extent`` from the contact line, in a."""
+    def arclengths(self, growth_ratio=None, extent=None, capped_until=0.0, cap=math.inf):
+        """Node arclengths ``s_0 = 0 < s_1 < ... <= extent`` from the contact line, in a.
+
+        ``growth_ratio`` and ``extent`` default to the interface's; the
+        spacing stays at most ``cap`` out to ``capped_until`` (the elastic
+        solid keeps its nodes within a/4 where the DFT stress is evaluated).
+        """
+        growth_ratio = self.growth_ratio if growth_ratio is None else growth_ratio
+        extent = self.extent if extent is None else extent
         s = [0.0]
         step = self.spacing_at_line
-        while s[-1] + step < self.extent * (1 - 1e-12):
+        while s[-1] + step < extent * (1 - 1e-12):
             s.append(s[-1] + step)
             if s[-1] >= self.core:
-                step *= self.growth_ratio
-        if self.extent - s[-1] < 0.5 * (s[-1] - s[-2]):
-            s[-1] = self.extent  # no sliver of a last segment
+                step *= growth_ratio
+            if s[-1] < capped_until:
+                step = min(step, cap)
+        if extent - s[-1] < 0.5 * (s[-1] - s[-2]):
+            s[-1] = extent  # no sliver of a last segment
         else:
-            s.append(self.extent)
+            s.append(extent)
         return np.array(s)
 
     def refined(self, factor=2):

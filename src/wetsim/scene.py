@@ -11,6 +11,7 @@ written as a mapping (YAML or JSON)::
       softness: 1.0            # gamma/(E a), in [0, inf]; 0 = rigid
       h_over_a: 1000           # layer thickness / a, in (1, inf]; inf = half-space
       transmission: normal     # normal | vectorial
+      horizontal_displacement: false  # dft: surface moved by u_x too (default: heights u_z(x))
     measure_distance: 1.0      # arclength (units of a) of the chords that define the angles
     closure_k: 0.477           # prefactor of the closure eq. 4 (analytic model)
     resolution: default        # dft: a preset (coarse, default, fine) or explicit values
@@ -51,6 +52,7 @@ class Elastic:
     softness: float
     h_over_a: float = math.inf
     transmission: str = "normal"
+    horizontal_displacement: bool = False   # dft: move the surface by u_x too (else heights)
     kind: str = field(default="elastic", init=False)
 
 
@@ -109,7 +111,8 @@ class Case:
         if self.substrate.kind == "rigid":
             substrate = f"rigid_tS{format_value(self.substrate_angle)}"
         else:
-            substrate = (f"elastic-{self.transmission}_s{format_value(self.softness)}"
+            moved = "-ux" if self.substrate.horizontal_displacement else ""
+            substrate = (f"elastic-{self.transmission}{moved}_s{format_value(self.softness)}"
                          f"_h{format_value(self.h_over_a)}")
         return (f"{self.model}_tY{format_value(self.theta_Y)}_gSV{format_value(self.gamma_SV)}"
                 f"_{substrate}")
@@ -121,12 +124,18 @@ def format_value(value):
 
 
 def substrate_from_mapping(mapping, where):
-    check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission"}, where)
+    check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission",
+                         "horizontal_displacement"}, where)
     kind = check_choice(mapping.get("kind"), SUBSTRATES, f"{where}.kind")
     if kind == "rigid":
         check_keys(mapping, {"kind", "theta_S"}, where)
         return Rigid(check_number("theta_S", mapping.get("theta_S", math.pi), f"{where}.theta_S"))
-    check_keys(mapping, {"kind", "softness", "h_over_a", "transmission"}, where)
+    check_keys(mapping, {"kind", "softness", "h_over_a", "transmission",
+                         "horizontal_displacement"}, where)
+    horizontal = mapping.get("horizontal_displacement", False)
+    if not isinstance(horizontal, bool):
+        raise ParameterError(f"{where}.horizontal_displacement: expected true or false, "
+                             f"got {horizontal!r}")
     if "softness" not in mapping:
         raise ParameterError(f"{where}.softness is required for an elastic substrate")
     return Elastic(
@@ -134,6 +143,7 @@ def substrate_from_mapping(mapping, where):
         h_over_a=check_number("h_over_a", mapping.get("h_over_a", math.inf), f"{where}.h_over_a"),
         transmission=check_choice(mapping.get("transmission", "normal"), TRANSMISSIONS,
                                   f"{where}.transmission"),
+        horizontal_displacement=horizontal,
     )
 
 

@@ -156,7 +156,8 @@ def solve_dft_elastic(case):
 
 def _coupled(case, resolution):
     problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
-                             resolution, transmission=case.transmission)
+                             resolution, transmission=case.transmission,
+                             horizontal_displacement=case.substrate.horizontal_displacement)
     solution, steps = solve_with_continuation(problem, case.softness)
     return problem, solution, steps
 

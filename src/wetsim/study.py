@@ -21,6 +21,7 @@ STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "meas
               "resolution"}
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
                         "elastic": ("softness", "h_over_a", "transmission")}
+FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",)}
 
 
 def grid_values(spec, where):
@@ -60,7 +61,8 @@ def expand_study(name, study, closure_k=None):
     for key in SWEPT_SUBSTRATE_KEYS[kind]:
         if key in substrate:
             axes[key] = grid_values(substrate[key], f"{where}.substrate.{key}")
-    extra = sorted(set(substrate) - {"kind", *SWEPT_SUBSTRATE_KEYS[kind]})
+    extra = sorted(set(substrate) - {"kind", *SWEPT_SUBSTRATE_KEYS[kind],
+                                     *FIXED_SUBSTRATE_KEYS[kind]})
     if extra:
         raise ParameterError(f"{where}.substrate: unknown key {extra[0]!r} for a {kind} substrate")
     cases = {}
@@ -70,7 +72,8 @@ def expand_study(name, study, closure_k=None):
             "model": point.pop("model"),
             "theta_Y": point.pop("theta_Y"),
             "gamma_SV": point.pop("gamma_SV"),
-            "substrate": {"kind": kind, **point},
+            "substrate": {"kind": kind, **point,
+                          **{k: substrate[k] for k in FIXED_SUBSTRATE_KEYS[kind] if k in substrate}},
         }
         for key in ("measure_distance", "resolution"):
             if key in study:

@@ -1,8 +1,15 @@
-"""Comparison tables drawn from study datasets, written as CSV and Markdown."""
+"""Comparison tables drawn from study datasets, written as CSV and Markdown.
+
+Every table function takes the list of study datasets it is drawn from and
+returns ``(columns, rows)``.
+"""
 
 import csv
 import itertools
 import math
+
+import numpy as np
+from scipy.optimize import minimize_scalar
 
 from wetsim import wedge
 
@@ -11,8 +18,18 @@ LIMIT_COLUMNS = ("model", "transmission", "theta_Y", "gamma_SV", "h_over_a", "so
                  "delta_theta_L", "delta_theta_S")
 
 
-def limits(ds):
-    """Model against the exact limits at both ends of the softness grid.
+def _elastic_series(ds):
+    """Yield ``(labels, selection)`` for every softness series of an elastic study."""
+    for values in itertools.product(ds.model.values, ds.transmission.values, ds.theta_Y.values,
+                                    ds.gamma_SV.values, ds.h_over_a.values):
+        selection = dict(zip(("model", "transmission", "theta_Y", "gamma_SV", "h_over_a"), values))
+        series = ds.sel(selection).squeeze("substrate_angle")
+        if np.isfinite(series.theta_L.values).any():
+            yield selection, series
+
+
+def limits(datasets):
+    """Each model against the exact limits at both ends of its softness grid.
 
     Smallest softness: Young (theta_L = theta_Y, theta_S = pi).  Largest
     softness: Neumann's angles (supplement eq. explicitneumann) for normal
@@ -20,32 +37,108 @@ def limits(ds):
     the soft limit of that model.
     """
     rows = []
-    softness = ds.softness.values
-    for model, transmission, theta_Y, gamma_SV, h_over_a, substrate_angle in itertools.product(
-            ds.model.values, ds.transmission.values, ds.theta_Y.values, ds.gamma_SV.values,
-            ds.h_over_a.values, ds.substrate_angle.values):
-        sel = ds.sel(model=model, transmission=transmission, theta_Y=theta_Y, gamma_SV=gamma_SV,
-                     h_over_a=h_over_a, substrate_angle=substrate_angle)
-        ends = [("Young", softness.min(), (theta_Y, math.pi))]
-        if transmission == "normal":
-            try:
-                ends.append(("Neumann", softness.max(), wedge.neumann_angles(theta_Y, gamma_SV)))
-            except ValueError:
-                pass
-        elif transmission == "vectorial":
-            soft = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
-            ends.append(("vectorial soft limit (f_z = 0, eq. 8)", softness.max(),
-                         (soft.theta_L, soft.theta_S)))
-        for limit, s, (theta_L_limit, theta_S_limit) in ends:
-            case = sel.sel(softness=s)
-            theta_L, theta_S = float(case.theta_L), float(case.theta_S)
-            rows.append(dict(
-                model=str(model), transmission=str(transmission), theta_Y=float(theta_Y),
-                gamma_SV=float(gamma_SV), h_over_a=float(h_over_a), softness=float(s),
-                limit=limit, converged=int(case.converged), theta_L=theta_L, theta_S=theta_S,
-                theta_L_limit=theta_L_limit, theta_S_limit=theta_S_limit,
-                delta_theta_L=theta_L - theta_L_limit, delta_theta_S=theta_S - theta_S_limit))
+    for ds in datasets:
+        for selection, series in _elastic_series(ds):
+            theta_Y, gamma_SV = float(selection["theta_Y"]), float(selection["gamma_SV"])
+            softness = series.softness.values[np.isfinite(series.theta_L.values)]
+            ends = [("Young", softness.min(), (theta_Y, math.pi))]
+            if selection["transmission"] == "normal":
+                try:
+                    ends.append(("Neumann", softness.max(), wedge.neumann_angles(theta_Y, gamma_SV)))
+                except ValueError:
+                    pass
+            else:
+                soft = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
+                ends.append(("vectorial soft limit (f_z = 0, eq. 8)", softness.max(),
+                             (soft.theta_L, soft.theta_S)))
+            for limit, s, (theta_L_limit, theta_S_limit) in ends:
+                case = series.sel(softness=s)
+                theta_L, theta_S = float(case.theta_L), float(case.theta_S)
+                rows.append(dict(
+                    model=str(selection["model"]), transmission=str(selection["transmission"]),
+                    theta_Y=theta_Y, gamma_SV=gamma_SV, h_over_a=float(selection["h_over_a"]),
+                    softness=float(s), limit=limit, converged=int(case.converged),
+                    theta_L=theta_L, theta_S=theta_S, theta_L_limit=theta_L_limit,
+                    theta_S_limit=theta_S_limit, delta_theta_L=theta_L - theta_L_limit,
+                    delta_theta_S=theta_S - theta_S_limit))
     return LIMIT_COLUMNS, rows
+
+
+FIG2_COLUMNS = ("theta_Y", "gamma_SV", "theta_S", "converged", "theta_L_dft", "theta_L_error",
+                "theta_L_eq3", "delta_theta_L", "theta_micro", "residual", "iterations",
+                "wall_time")
+
+
+def fig2_dft_vs_eq3(datasets):
+    """DFT liquid angle on rigid wedges against eq. 3 (paper Fig. 2).
+
+    ``theta_L_error`` is the solver's estimated discretisation error, so a
+    difference ``delta_theta_L`` well above it is physics, not numerics.
+    """
+    rows = []
+    for ds in datasets:
+        dft = ds.sel(model="dft", transmission="none")
+        for theta_Y, gamma_SV, theta_S in itertools.product(
+                dft.theta_Y.values, dft.gamma_SV.values, dft.substrate_angle.values):
+            case = dft.sel(theta_Y=theta_Y, gamma_SV=gamma_SV, substrate_angle=theta_S).squeeze()
+            eq3 = float(wedge.liquid_angle(theta_S, theta_Y))
+            theta_L = float(case.theta_L)
+            rows.append(dict(
+                theta_Y=float(theta_Y), gamma_SV=float(gamma_SV), theta_S=float(theta_S),
+                converged=int(case.converged), theta_L_dft=theta_L,
+                theta_L_error=float(case.theta_L_error), theta_L_eq3=eq3,
+                delta_theta_L=theta_L - eq3, theta_micro=float(case.theta_micro),
+                residual=float(case.residual), iterations=int(case.iterations),
+                wall_time=float(case.wall_time)))
+    return FIG2_COLUMNS, rows
+
+
+FIG4_COLUMNS = ("transmission", "theta_Y", "gamma_SV", "h_over_a", "softness", "converged",
+                "theta_L_dft", "theta_S_dft", "theta_L_error", "theta_L_analytic",
+                "theta_S_analytic", "k_fit", "theta_L_fit", "theta_S_fit", "ridge_height",
+                "wall_time")
+
+
+def best_closure_k(theta_Y, gamma_SV, transmission, softness, theta_L, theta_S):
+    """The k of eq. 4 that best fits (least squares on theta_L and theta_S) the numerics."""
+    def misfit(log_k):
+        k = 10.0 ** log_k
+        fit = [wedge.solve(theta_Y, gamma_SV, s, transmission, k) for s in softness]
+        return sum((f.theta_L - L) ** 2 + (f.theta_S - S) ** 2
+                   for f, L, S in zip(fit, theta_L, theta_S))
+
+    return 10.0 ** minimize_scalar(misfit, bounds=(-4.0, 2.0), method="bounded",
+                                   options={"xatol": 1e-6}).x
+
+
+def fig4_dft_vs_analytic(datasets):
+    """Coupled DFT-elasticity angles against the analytic model, with the best-fit closure k.
+
+    Only converged cases enter the fit; ``k_fit`` is the same on every row
+    of a series (one transmission, theta_Y, gamma_SV, h_over_a).
+    """
+    rows = []
+    for ds in datasets:
+        for selection, series in _elastic_series(ds.sel(model=["dft"])):
+            theta_Y, gamma_SV = float(selection["theta_Y"]), float(selection["gamma_SV"])
+            transmission = str(selection["transmission"])
+            ok = (series.converged.values == 1) & np.isfinite(series.theta_L.values)
+            softness = series.softness.values
+            k_fit = best_closure_k(theta_Y, gamma_SV, transmission, softness[ok],
+                                   series.theta_L.values[ok], series.theta_S.values[ok])
+            for i, s in enumerate(softness):
+                case = series.isel(softness=i)
+                analytic = wedge.solve(theta_Y, gamma_SV, s, transmission)
+                fit = wedge.solve(theta_Y, gamma_SV, s, transmission, k_fit)
+                rows.append(dict(
+                    transmission=transmission, theta_Y=theta_Y, gamma_SV=gamma_SV,
+                    h_over_a=float(selection["h_over_a"]), softness=float(s),
+                    converged=int(case.converged), theta_L_dft=float(case.theta_L),
+                    theta_S_dft=float(case.theta_S), theta_L_error=float(case.theta_L_error),
+                    theta_L_analytic=analytic.theta_L, theta_S_analytic=analytic.theta_S,
+                    k_fit=k_fit, theta_L_fit=fit.theta_L, theta_S_fit=fit.theta_S,
+                    ridge_height=float(case.ridge_height), wall_time=float(case.wall_time)))
+    return FIG4_COLUMNS, rows
 
 
 def _text(value):
@@ -68,32 +161,5 @@ def write(table, csv_path, md_path):
             handle.write("| " + " | ".join(_text(row[c]) for c in columns) + " |\n")
 
 
-FIG2_COLUMNS = ("theta_Y", "gamma_SV", "theta_S", "converged", "theta_L_dft", "theta_L_error",
-                "theta_L_eq3", "delta_theta_L", "theta_micro", "residual", "iterations",
-                "wall_time")
-
-
-def fig2_dft_vs_eq3(ds):
-    """DFT liquid angle on rigid wedges against eq. 3 (paper Fig. 2).
-
-    ``theta_L_error`` is the solver's estimated discretisation error, so a
-    difference ``delta_theta_L`` well above it is physics, not numerics.
-    """
-    rows = []
-    dft = ds.sel(model="dft", transmission="none")
-    for theta_Y, gamma_SV, theta_S in itertools.product(
-            dft.theta_Y.values, dft.gamma_SV.values, dft.substrate_angle.values):
-        case = dft.sel(theta_Y=theta_Y, gamma_SV=gamma_SV, substrate_angle=theta_S).squeeze()
-        eq3 = float(wedge.liquid_angle(theta_S, theta_Y))
-        theta_L = float(case.theta_L)
-        rows.append(dict(
-            theta_Y=float(theta_Y), gamma_SV=float(gamma_SV), theta_S=float(theta_S),
-            converged=int(case.converged), theta_L_dft=theta_L,
-            theta_L_error=float(case.theta_L_error), theta_L_eq3=eq3,
-            delta_theta_L=theta_L - eq3, theta_micro=float(case.theta_micro),
-            residual=float(case.residual), iterations=int(case.iterations),
-            wall_time=float(case.wall_time)))
-    return FIG2_COLUMNS, rows
-
-
-TABLES = {"limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3}
+TABLES = {"limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3,
+          "fig4_dft_vs_analytic": fig4_dft_vs_analytic}

@@ -47,11 +47,12 @@ from wetsim.domain import domain_integral
 from wetsim.potentials import beta as liquid_solid_ratio
 
 
-def _depth_rule(order=8):
+def depth_rule(order=8, near_panels=32, cut_doublings=10):
     """Nodes ``z`` (a) and weights of ``int_0^inf g(z) dz`` for ``g = I_L`` along a depth line.
 
-    Gauss-Legendre of ``order`` on panels: 32 on [0, 1], 16 on [1, 2], 2 on
-    [2, 4], then 10 doubling panels to ``Z = 4096``; beyond ``Z`` the
+    Gauss-Legendre of ``order`` on panels: ``near_panels`` on [0, 1], half as
+    many on [1, 2], 2 on [2, 4], then ``cut_doublings`` doubling panels to
+    ``Z = 4 * 2^cut_doublings`` (4096 by default); beyond ``Z`` the
     ``z^-3`` law of ``I_L`` far from the liquid (``2/(3 z^3)`` below a
     half-plane, any wedge likewise) gives ``int_Z^inf g = g(Z) Z/2``, one
     node at ``Z`` of weight ``Z/2``.
@@ -68,8 +69,9 @@ def _depth_rule(order=8):
     cut-off ``Z`` keeps the round-off of ``I_L`` (about 1e-13 absolute, far
     from the boundary) from accumulating over a long depth range.
     """
-    edges = np.concatenate([np.linspace(0.0, 1.0, 33), np.linspace(1.0, 2.0, 17)[1:], [3.0],
-                            4.0 * 2.0 ** np.arange(11)])
+    edges = np.concatenate([np.linspace(0.0, 1.0, near_panels + 1),
+                            np.linspace(1.0, 2.0, near_panels // 2 + 1)[1:], [3.0],
+                            4.0 * 2.0 ** np.arange(cut_doublings + 1)])
     x, w = np.polynomial.legendre.leggauss(order)
     half = 0.5 * np.diff(edges)
     mid = 0.5 * (edges[1:] + edges[:-1])
@@ -79,21 +81,21 @@ def _depth_rule(order=8):
     return nodes, weights
 
 
-#: Depth quadrature of :func:`depth_integral` (:func:`_depth_rule`): 481 nodes, a.
-DEPTH_NODES, DEPTH_WEIGHTS = _depth_rule()
+#: Depth quadrature of :func:`depth_integral` (:func:`depth_rule`): 481 nodes, a.
+DEPTH_NODES, DEPTH_WEIGHTS = depth_rule()
 
 TRANSMISSIONS = ("normal", "vectorial")
 
 
-def depth_integral(theta_Y, liquid, points, normals):
+def depth_integral(theta_Y, liquid, points, normals, rule=None):
     """``F = int_0^inf Phi_LS(r - z n) dz = -beta int_0^inf I_L(r - z n) dz`` (gamma); (M,).
 
     physics.md section 4 (supplement, vectorial transmission).  ``liquid``:
     the liquid's :class:`wetsim.domain.Boundary`; ``points`` (M, 2) on the
     solid surface (a); ``normals`` (M, 2) outward unit normals of the
     solid there: the depth line runs straight into the solid along ``-n``.
-    Quadrature :data:`DEPTH_NODES`, :data:`DEPTH_WEIGHTS` (accuracy about
-    1e-8, :func:`_depth_rule`).  Flat wet surface far from the line:
+    Quadrature ``rule = (nodes, weights)``, by default :data:`DEPTH_NODES`,
+    :data:`DEPTH_WEIGHTS` (accuracy about 1e-8, :func:`depth_rule`).  Flat wet surface far from the line:
     ``F = -(1 + cos theta_Y)``; dry surface far from the liquid: ``F -> 0``.
     """
     points = np.asarray(points, dtype=np.float64)
@@ -101,9 +103,10 @@ def depth_integral(theta_Y, liquid, points, normals):
     if points.ndim != 2 or points.shape[1] != 2 or normals.shape != points.shape:
         raise ValueError(f"points and normals must both have shape (M, 2), got "
                          f"{points.shape} and {normals.shape}")
-    targets = points[:, None, :] - DEPTH_NODES[None, :, None] * normals[:, None, :]
-    I_L = domain_integral(liquid, targets.reshape(-1, 2)).reshape(len(points), len(DEPTH_NODES))
-    return -liquid_solid_ratio(theta_Y) * (I_L @ DEPTH_WEIGHTS)
+    depths, weights = (DEPTH_NODES, DEPTH_WEIGHTS) if rule is None else rule
+    targets = points[:, None, :] - depths[None, :, None] * normals[:, None, :]
+    I_L = domain_integral(liquid, targets.reshape(-1, 2)).reshape(len(points), len(depths))
+    return -liquid_solid_ratio(theta_Y) * (I_L @ weights)
 
 
 def surface_frames(nodes):
@@ -156,7 +159,6 @@ def vectorial_traction(x, F, tangents):
     derivative[0] = (G[1] - G[0]) / (x[1] - x[0])
     derivative[-1] = (G[-1] - G[-2]) / (x[-1] - x[-2])
     return -derivative
-    return derivative
 
 
 def curvature(nodes):

@@ -17,11 +17,15 @@ ALL_CASES = {case_id: case for cases in CASES.values() for case_id, case in case
 
 for _kind, _entries in (("figures", config["figures"]), ("tables", config["tables"])):
     for _name, _entry in _entries.items():
-        if _entry["study"] not in CASES:
-            raise WorkflowError(
-                f"invalid config: {_kind}.{_name}.study = {_entry['study']!r} is not one of "
-                f"the studies ({', '.join(CASES)})"
-            )
+        for _study in _entry["studies"]:
+            if _study not in CASES:
+                raise WorkflowError(
+                    f"invalid config: {_kind}.{_name}.studies: {_study!r} is not one of "
+                    f"the studies ({', '.join(CASES)})"
+                )
+
+# Figures drawn from the case files (interface profiles), not only from datasets.
+PROFILE_OUTPUTS = {"fig1_profiles"}
 
 # Results depend on the solver: a new wetsim version reruns every case.
 SOLVER_VERSION = wetsim.__version__
@@ -36,9 +40,14 @@ def case_files(study):
     return [f"results/cases/{case_id}.nc" for case_id in CASES[study]]
 
 
-def study_dataset(kind, name):
-    """Dataset file of the study that figure or table ``name`` is drawn from."""
-    return f"results/datasets/{config[kind][name]['study']}.nc"
+def study_datasets(kind, name):
+    """Dataset files of the studies that figure or table ``name`` is drawn from."""
+    return [f"results/datasets/{study}.nc" for study in config[kind][name]["studies"]]
+
+
+def study_cases(kind, name):
+    """Case files of the studies of figure or table ``name`` (for profiles)."""
+    return [path for study in config[kind][name]["studies"] for path in case_files(study)]
 
 
 def all_outputs():

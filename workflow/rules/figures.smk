@@ -3,7 +3,12 @@
 
 rule figure:
     input:
-        dataset=lambda wildcards: study_dataset("figures", wildcards.figure),
+        datasets=lambda wildcards: study_datasets("figures", wildcards.figure),
+        cases=lambda wildcards: (
+            study_cases("figures", wildcards.figure)
+            if wildcards.figure in PROFILE_OUTPUTS
+            else []
+        ),
     output:
         pdf="results/figures/{figure}.pdf",
         png="results/figures/{figure}.png",

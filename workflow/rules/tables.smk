@@ -3,7 +3,7 @@
 
 rule table:
     input:
-        dataset=lambda wildcards: study_dataset("tables", wildcards.table),
+        datasets=lambda wildcards: study_datasets("tables", wildcards.table),
     output:
         csv="results/tables/{table}.csv",
         md="results/tables/{table}.md",

@@ -26,6 +26,10 @@ $defs:
     prefixItems: [{type: number}, {type: number}, {type: integer, minimum: 1}]
     minItems: 3
     maxItems: 3
+  study_list:
+    type: array
+    minItems: 1
+    items: {type: string}
   study:
     type: object
     additionalProperties: false
@@ -76,6 +80,9 @@ $defs:
                 type: array
                 minItems: 1
                 items: {enum: [normal, vectorial]}
+              horizontal_displacement:
+                type: boolean
+                description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model)"
 properties:
   closure_k:
     type: number
@@ -93,13 +100,18 @@ properties:
       fig2_liquid_vs_solid_angle:
         type: object
         additionalProperties: false
-        required: [study]
-        properties: {study: {type: string}}
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
       fig4_angles_vs_softness:
         type: object
         additionalProperties: false
-        required: [study]
-        properties: {study: {type: string}}
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
+      fig1_profiles:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
   tables:
     type: object
     additionalProperties: false
@@ -107,10 +119,15 @@ properties:
       limits:
         type: object
         additionalProperties: false
-        required: [study]
-        properties: {study: {type: string}}
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
       fig2_dft_vs_eq3:
         type: object
         additionalProperties: false
-        required: [study]
-        properties: {study: {type: string}}
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
+      fig4_dft_vs_analytic:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}

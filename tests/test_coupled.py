@@ -1,0 +1,101 @@
+"""Coupled DFT-elasticity solver: exact Jacobian, limits, conservation, transition."""
+
+import math
+
+import numpy as np
+import pytest
+
+from wetsim import wedge
+from wetsim.coupled import CoupledProblem, contact_angles, solve_with_continuation
+from wetsim.elastic import node_weights
+from wetsim.resolution import PRESETS
+
+THETA_Y = 0.96
+COARSE = PRESETS["coarse"]
+
+
+def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE):
+    problem = CoupledProblem(THETA_Y, 1.0, softness, h_over_a, resolution,
+                             transmission=transmission)
+    solution, _ = solve_with_continuation(problem, softness)
+    return problem, solution
+
+
+def net_traction(problem, solution):
+    P = problem.surface(solution.u)
+    _, liquid = problem.interface(P).liquid(solution.angles)
+    traction = problem.traction(P, liquid, problem.solid_shape(P).boundary())
+    return node_weights(problem.x) @ traction
+
+
+@pytest.mark.parametrize("transmission", ["normal", "vectorial"])
+def test_jacobian_matches_finite_differences(transmission):
+    problem = CoupledProblem(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission)
+    rng = np.random.default_rng(2)
+    z = problem.rigid_start()
+    z[problem.n_angles:] += 0.05 * rng.standard_normal(2 * problem.n_solid)
+    jac = problem.jacobian(z)
+    step = 1e-6
+    columns = [0, 3, problem.n_angles - 1, problem.n_angles + problem.c,
+               problem.n_angles + problem.n_solid + problem.c,
+               problem.n_angles + problem.n_solid + problem.c - 7,
+               problem.n_angles + problem.n_solid + problem.c + 30]
+    for k in columns:
+        ahead, behind = z.copy(), z.copy()
+        ahead[k] += step
+        behind[k] -= step
+        column = (problem.residual(ahead) - problem.residual(behind)) / (2 * step)
+        assert np.max(np.abs(jac[:, k] - column)) < 1e-6 * max(1.0, np.max(np.abs(column)))
+
+
+def test_small_softness_gives_young():
+    problem, solution = coupled(1e-2)
+    theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
+    assert solution.converged
+    assert abs(theta_L - THETA_Y) < 2e-3
+    assert abs(theta_S - math.pi) < 1e-2
+
+
+@pytest.mark.parametrize("softness, tolerance", [(1.0, 2e-3), (30.0, 5e-3)])
+def test_net_vertical_traction_is_the_liquid_pull(softness, tolerance):
+    """physics.md section 7: the solid carries the far-field pull of the interface.
+
+    At the default resolution: coarser solid nodes inside the DFT region act
+    as corners at scale a and add a spurious tension (about 1e-2 here)."""
+    problem, solution = coupled(softness, resolution=PRESETS["default"])
+    f_x, f_z = net_traction(problem, solution)
+    far = solution.angles[-1]
+    assert solution.converged
+    assert f_z == pytest.approx(math.sin(far), abs=tolerance)
+
+
+def test_vectorial_traction_on_a_nearly_rigid_solid():
+    """Flat limit: the tangential force on the solid is gamma (1 + cos theta_Y) towards the liquid."""
+    problem, solution = coupled(1e-3, "vectorial")
+    f_x, f_z = net_traction(problem, solution)
+    assert solution.converged
+    assert f_x == pytest.approx(-(1 + math.cos(THETA_Y)), abs=2e-3)
+    assert f_z == pytest.approx(math.sin(THETA_Y), abs=5e-3)  # coarse nodes: see above
+
+
+def test_normal_transmission_moves_from_young_to_neumann():
+    angles = []
+    for softness in (0.1, 3.0, 1000.0):
+        problem, solution = coupled(softness)
+        assert solution.converged and solution.residual < 1e-10
+        angles.append(contact_angles(problem, solution, 1.0)[:2])
+    theta_L, theta_S = np.array(angles).T
+    assert np.all(np.diff(theta_L) > 0) and np.all(np.diff(theta_S) < 0)
+    neumann_L, neumann_S = wedge.neumann_angles(THETA_Y, 1.0)
+    assert abs(theta_L[-1] - neumann_L) < 0.02
+    assert abs(theta_S[-1] - neumann_S) < 0.03
+
+
+def test_vectorial_transmission_deforms_less_than_normal():
+    normal_problem, normal = coupled(10.0, "normal")
+    vectorial_problem, vectorial = coupled(10.0, "vectorial")
+    assert normal.converged and vectorial.converged
+    theta_S_normal = contact_angles(normal_problem, normal, 1.0)[1]
+    theta_S_vectorial = contact_angles(vectorial_problem, vectorial, 1.0)[1]
+    assert theta_S_vectorial > theta_S_normal
+    assert theta_S_vectorial < math.pi - 0.1
