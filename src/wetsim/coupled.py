@@ -32,12 +32,12 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import lu_factor, lu_solve
 
 from wetsim import geometry
 from wetsim.domain import domain_gradient, domain_integral, vertex_derivatives
 from wetsim.elastic import influence_matrix
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
+from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
 from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
@@ -417,47 +417,14 @@ class CoupledProblem:
 
     # -- solve -------------------------------------------------------------
     def solve(self, z0):
-        """Newton with backtracking on the 2-norm of the residual; never raises.
-
-        The LU factors of a Jacobian are reused (chord steps) while they
-        reduce the residual at least fourfold per step, then refreshed.
-        """
+        """Newton from ``z0``, reusing Jacobians while they work (chord steps); never raises."""
         start = time.perf_counter()
-        z = np.array(z0, dtype=float)
-        r = self.residual(z)
-        norm = np.max(np.abs(r))
-        history = [norm]
-        iterations = 0
-        tolerance = self.resolution.tolerance
-        factors = None
-        while norm > tolerance and iterations < self.resolution.max_iterations:
-            iterations += 1
-            fresh = factors is None
-            if fresh:
-                factors = lu_factor(self.jacobian(z))
-            step = lu_solve(factors, -r)
-            angle_step = np.max(np.abs(step[:self.n_angles]))
-            if angle_step > 0.3:
-                step *= 0.3 / angle_step
-            length = 1.0
-            merit = np.linalg.norm(r)
-            while True:
-                trial = z + length * step
-                trial_r = self.residual(trial)
-                trial_merit = np.linalg.norm(trial_r)
-                if trial_merit < (1 - 1e-4 * length) * merit or length < 1e-3:
-                    break
-                length *= 0.5
-            if not fresh and trial_merit > 0.25 * merit:
-                factors = None           # a stale Jacobian: refresh it, retry from z
-                continue
-            z, r = trial, trial_r
-            norm = np.max(np.abs(r))
-            history.append(norm)
-            if len(history) > STAGNATION and norm > 0.5 * min(history[-STAGNATION - 1:-1]):
-                break
+        z, norm, iterations, history = newton(
+            self.residual, self.jacobian, z0, self.resolution.tolerance,
+            self.resolution.max_iterations, (self.n_angles, 0.3), reuse=True,
+            stagnation=STAGNATION)
         angles, u = self.split(z)
-        return CoupledSolution(angles, u, float(norm), iterations, bool(norm <= tolerance),
+        return CoupledSolution(angles, u, norm, iterations, norm <= self.resolution.tolerance,
                                time.perf_counter() - start, history)
 
     def rigid_start(self):

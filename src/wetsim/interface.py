@@ -32,6 +32,7 @@ import numpy as np
 
 from wetsim import geometry
 from wetsim.domain import Boundary, domain_gradient, domain_integral, vertex_derivatives
+from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
 
 #: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
@@ -166,30 +167,11 @@ class LiquidInterface:
     def solve(self, initial_angles):
         """Newton with backtracking from ``initial_angles``; never raises on non-convergence."""
         start = time.perf_counter()
-        angles = np.array(initial_angles, dtype=float)
-        residual = self.residual(angles)
-        norm = np.max(np.abs(residual))
-        history = [norm]
-        iterations = 0
-        tolerance = self.resolution.tolerance
-        while norm > tolerance and iterations < self.resolution.max_iterations:
-            iterations += 1
-            step = np.linalg.solve(self.jacobian(angles), -residual)
-            largest = np.max(np.abs(step))
-            if largest > 0.3:
-                step *= 0.3 / largest
-            length = 1.0
-            while True:
-                trial = angles + length * step
-                trial_residual = self.residual(trial)
-                trial_norm = np.max(np.abs(trial_residual))
-                if trial_norm < (1 - 1e-4 * length) * norm or length < 1e-3:
-                    break
-                length *= 0.5
-            angles, residual, norm = trial, trial_residual, trial_norm
-            history.append(norm)
+        angles, norm, iterations, history = newton(
+            self.residual, self.jacobian, initial_angles, self.resolution.tolerance,
+            self.resolution.max_iterations, (len(initial_angles), 0.3))
         lv = self.nodes(angles)
         theta_micro = (self.solid.wet_angle() - angles[0]) % (2 * math.pi)
-        return InterfaceSolution(lv, geometry.direction(angles[-1]), theta_micro, float(norm),
-                                 iterations, bool(norm <= tolerance),
+        return InterfaceSolution(lv, geometry.direction(angles[-1]), theta_micro, norm,
+                                 iterations, norm <= self.resolution.tolerance,
                                  time.perf_counter() - start, history)
