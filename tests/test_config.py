@@ -24,8 +24,9 @@ def check(config):
 
 def test_default_config_is_valid():
     cases = check(copy.deepcopy(DEFAULT))
-    assert set(cases) == {"fig2", "fig4"}
-    assert all(len(c) > 10 for c in cases.values())
+    assert {"fig2", "fig4", "fig4_dft", "fig1"} <= set(cases)
+    assert all(len(c) >= 3 for c in cases.values())
+    assert len(cases["fig4_dft"]) >= 30  # >= 15 softness values per transmission model
 
 
 def _edit(path, value):

@@ -449,7 +449,7 @@ def contact_angles(problem, solution, ell):
 #: Continuation in softness: first softness, first step and smallest step (decades).
 CONTINUATION_START = 1e-2
 CONTINUATION_STEP = 0.5
-CONTINUATION_MIN_STEP = 1.0 / 32.0
+CONTINUATION_MIN_STEP = 1.0 / 128.0
 #: Newton gives up on a continuation step when the residual has not halved
 #: over this many iterations (the step is then halved).
 STAGNATION = 8

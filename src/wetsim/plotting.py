@@ -92,10 +92,11 @@ def fig2_liquid_vs_solid_angle(datasets, cases, paths):
             _plot_series(ax, sub.theta_S.values, sub.theta_L.values, sub.converged.values,
                          _style(selection), label)
     theta_Y = sorted({float(v) for ds in datasets for v in ds.theta_Y.values})
+    left = ax.get_xlim()[0]
     for value in theta_Y:
         ax.axhline(value, color="0.6", lw=0.8, ls=":")
-        ax.annotate(rf"Young, $\theta_Y$ = {value:.3g}", (math.pi, value), ha="right",
-                    xytext=(0, 3), textcoords="offset points", fontsize=7, color="0.4")
+        ax.annotate(rf"Young, $\theta_Y$ = {value:.3g}", (left, value), xytext=(3, 3),
+                    textcoords="offset points", fontsize=7, color="0.4")
     ax.set_xlabel(r"solid angle $\theta_S$ (rad)")
     ax.set_ylabel(r"liquid angle $\theta_L$ (rad)")
     ax.set_title("Liquid angle selected by the solid angle", fontsize=10)
