@@ -56,10 +56,15 @@ DFT_MAX_SPACING = 0.25
 #: term) takes the continuum form; the interaction with the distant liquid
 #: (dry side) or vapour (wet side) stays exact out to this distance, a.
 NEAR_FIELD_EXTENT = 50.0
+#: Vectorial transmission: F by its depth integral out to this distance (a),
+#: its flat limits beyond (F differs from them by about beta a^2/(4 x^2));
+#: 12 a and 50 a give the same angles to 1e-5 rad at softness 10.
+DEPTH_EXTENT = 12.0
 #: Finite-difference step for the local (continuum, normal) derivatives, a.
 LOCAL_STEP = 1e-7
-#: Depth quadrature of F in the coupled solver (81 nodes; F to about 1e-5).
-DEPTH_RULE = depth_rule(order=4, near_panels=8, cut_doublings=6)
+#: Depth quadrature of F in the coupled solver (52 nodes); the angles agree
+#: to 1e-5 rad with the 81-node rule (order 4, 8 panels on [0, 1]).
+DEPTH_RULE = depth_rule(order=3, near_panels=6, cut_doublings=6)
 #: Solid nodes per block when the depth-line derivatives are contracted.
 DEPTH_CHUNK = 16
 #: Ray-angle column step, rad.
@@ -126,6 +131,7 @@ class CoupledProblem:
         self.n_angles = len(self.lv_steps) + 1
         self.n_solid = len(self.x)
         self.field = np.abs(self.x) <= max(NEAR_FIELD_EXTENT, dft_extent)
+        self.depth = np.abs(self.x) <= max(DEPTH_EXTENT, dft_extent)
         self.laplace = ~self.dft
         self.laplace[[0, -1]] = False
         self.c_L, self.c_S, self.c_0 = self._field_coefficients()
@@ -202,13 +208,13 @@ class CoupledProblem:
     def depth_field(self, P, liquid):
         """``F`` at the solid nodes: the depth integral near the line, its flat limit beyond.
 
-        Beyond ``NEAR_FIELD_EXTENT`` F is -(1 + cos theta_Y) under the liquid and 0
+        Beyond ``DEPTH_EXTENT`` F is -(1 + cos theta_Y) under the liquid and 0
         on the dry side; with the normal stress ``gamma_SL kappa`` that makes
         the wet surface tension ``gamma_SV + gamma`` (physics.md section 7).
         """
         F = np.where(self.wet, -2.0 * self.beta, 0.0)
         tangents, normals = surface_frames(P)
-        F[self.field] = depth_integral(self.theta_Y, liquid, P[self.field], normals[self.field],
+        F[self.depth] = depth_integral(self.theta_Y, liquid, P[self.depth], normals[self.depth],
                                        DEPTH_RULE)
         return F
 
@@ -358,7 +364,7 @@ class CoupledProblem:
         ns, n_points = self.n_solid, dt.shape[-1]
         depths, weights = DEPTH_RULE
         _, normals = surface_frames(P)
-        nodes = np.flatnonzero(self.field)
+        nodes = np.flatnonzero(self.depth)
         dF = np.zeros((ns, 2, n_points))
         normal_pull = np.zeros((ns, 2))   # dF_j / d n_j
         for chunk in np.array_split(nodes, max(1, len(nodes) // DEPTH_CHUNK)):
@@ -390,7 +396,7 @@ class CoupledProblem:
         width[1:-1] = self.x[2:] - self.x[:-2]
         for j in range(1, ns - 1):
             for k, sign in ((j + 1, -1.0), (j - 1, 1.0)):
-                if self.field[k]:
+                if self.depth[k]:
                     for comp in range(2):
                         dt[comp, j] += sign * tangents[k, comp] * dF[k] / width[j]
 
