@@ -99,3 +99,16 @@ def test_vectorial_transmission_deforms_less_than_normal():
     theta_S_vectorial = contact_angles(vectorial_problem, vectorial, 1.0)[1]
     assert theta_S_vectorial > theta_S_normal
     assert theta_S_vectorial < math.pi - 0.1
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV, transmission", [(0.3, 1.0, "vectorial"),
+                                                              (2.0, 0.5, "normal")])
+def test_hard_cases_stay_stable(theta_Y, gamma_SV, transmission):
+    """Wetting and non-wetting liquids on a thin, very soft layer: converged and ordered."""
+    problem = CoupledProblem(theta_Y, gamma_SV, 100.0, 100.0, COARSE, transmission=transmission)
+    solution, _ = solve_with_continuation(problem, 100.0)
+    theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
+    assert solution.converged and solution.residual < 1e-10
+    assert np.all(np.isfinite(solution.u))
+    assert 0.0 < theta_L < math.pi and 0.0 < theta_S < math.pi
+    assert problem.surface(solution.u)[problem.c, 1] > 0.0  # the ridge points up

@@ -12,14 +12,21 @@ are solved together by Newton's method:
 (the contact line is the material point x = 0), ``G`` the influence
 matrix of the layer (or half-space) for unit softness, ``t`` the traction
 per unit undeformed length (physics.md section 7): ``t = -sigma_s (-Z', X')``
-with ``(X, Z) = (x + u_x, u_z)``.
+for the surface ``(X, Z)``.  By default the surface is the height profile
+``(x, u_z)`` of the paper (``delta h(x)``, both traction components acting
+through the kernel); ``horizontal_displacement`` also moves it by ``u_x``
+(with vectorial transmission that folds the surface near the line for
+softness above a few: the line force gamma (1 + cos theta_Y) displaces it
+by many a, far outside linear elasticity).
 
 ``sigma_s`` is the DFT stress (eq. hap) where the solid nodes resolve the
-cut-off, ``|x| <= dft_extent``; beyond, where a polyline node would act as
-a corner at scale a and add a spurious tension, it is the continuum
-Laplace stress ``gamma_SV kappa`` (dry) and ``gamma_SL kappa`` (wet), with
-the discrete (Menger) curvature of the surface (supplement eqs.
-laplaceSVll, laplaceSLll).
+cut-off (``|x| <= dft_extent``, spacing <= a/4).  Beyond, where a polyline
+node would act as a corner at scale a and add a spurious tension, eq. (hap)
+is split exactly into the solid's self term, which takes its continuum
+form ``gamma_SV kappa`` (dry) or ``gamma_SL kappa`` (wet; supplement eqs.
+laplaceSVll, laplaceSLll), and the interaction with the distant liquid
+(dry) or vapour (wet), kept exact out to ``NEAR_FIELD_EXTENT``.  Vectorial
+transmission adds ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
 
 The Jacobian is exact for the DFT blocks (boundary-motion derivatives of
 :mod:`wetsim.domain`), local finite differences for the continuum stress
@@ -72,19 +79,6 @@ RAY_STEP = 1e-6
 
 LEFT = np.array([-1.0, 0.0])
 RIGHT = np.array([1.0, 0.0])
-
-
-def menger_curvature(before, node, after):
-    """Discrete curvature through three points (arrays (M, 2)); > 0 for a solid bump.
-
-    ``kappa = -2 (a x b) / (|a| |b| |a + b|)`` with ``a = node - before``,
-    ``b = after - node``, for a surface walked towards +x with the solid
-    below: a ridge top (turning clockwise) has kappa > 0.
-    """
-    a = node - before
-    b = after - node
-    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    return -2.0 * cross / (np.hypot(*a.T) * np.hypot(*b.T) * np.hypot(*(a + b).T))
 
 
 @dataclass
@@ -191,7 +185,7 @@ class CoupledProblem:
         sigma[self.field] = (self.c_L * domain_integral(liquid, points)
                              + self.c_S * domain_integral(solid, points) + self.c_0)
         index = np.flatnonzero(self.laplace)
-        sigma[index] += self.tension[index] * menger_curvature(P[index - 1], P[index],
+        sigma[index] += self.tension[index] * geometry.menger_curvature(P[index - 1], P[index],
                                                                P[index + 1])
         return sigma
 
@@ -223,12 +217,16 @@ class CoupledProblem:
         return vectorial_traction(self.x, F, surface_frames(P)[0])
 
     # -- residual and Jacobian -------------------------------------------
-    def residual(self, z):
+    def state(self, z):
+        """``angles, u, P`` (solid nodes), ``lv`` (interface nodes) and the two boundaries."""
         angles, u = self.split(z)
         P = self.surface(u)
         problem = self.interface(P)
         lv, liquid = problem.liquid(angles)
-        solid = problem.solid_boundary
+        return angles, u, P, lv, liquid, problem.solid_boundary
+
+    def residual(self, z):
+        angles, u, P, lv, liquid, solid = self.state(z)
         r_L = (domain_integral(liquid, lv) + self.beta * domain_integral(solid, lv)
                - FLAT_BOUNDARY_POTENTIAL)
         t = self.traction(P, liquid, solid)
@@ -248,11 +246,7 @@ class CoupledProblem:
 
     def jacobian(self, z):
         """dR/dz: points (solid nodes, then interface nodes 1..N) first, then the chain rule."""
-        angles, u = self.split(z)
-        P = self.surface(u)
-        problem = self.interface(P)
-        lv, liquid = problem.liquid(angles)
-        solid = problem.solid_boundary
+        angles, u, P, lv, liquid, solid = self.state(z)
         ns, nl = self.n_solid, len(lv) - 1
         n_points = ns + nl
         liquid_points = np.concatenate([np.arange(self.c + 1), ns + np.arange(nl)])
@@ -326,7 +320,8 @@ class CoupledProblem:
                 minus = [p.copy() for p in stencil]
                 plus[offset][:, coord] += LOCAL_STEP
                 minus[offset][:, coord] -= LOCAL_STEP
-                derivative = (menger_curvature(*plus) - menger_curvature(*minus)) / (2 * LOCAL_STEP)
+                derivative = (geometry.menger_curvature(*plus)
+                              - geometry.menger_curvature(*minus)) / (2 * LOCAL_STEP)
                 target[j, j + offset - 1] += self.tension[j] * derivative
 
     def _vectorial_derivatives(self, P, F, dt):

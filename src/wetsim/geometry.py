@@ -50,3 +50,16 @@ def contact_angles(wet, wet_direction, dry, dry_direction, lv_direction, ell):
     theta_SL = (wet_angle - math.pi + math.pi) % TWO_PI - math.pi
     theta_SV = (-dry_angle + math.pi) % TWO_PI - math.pi
     return theta_L, theta_S, theta_SL, theta_SV
+
+
+def menger_curvature(before, node, after):
+    """Discrete curvature through three points (arrays (M, 2)); > 0 for a solid bump.
+
+    ``kappa = -2 (a x b) / (|a| |b| |a + b|)`` with ``a = node - before``,
+    ``b = after - node``, for a surface walked towards +x with the solid
+    below: a ridge top (turning clockwise) has kappa > 0.
+    """
+    a = node - before
+    b = after - node
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return -2.0 * cross / (np.hypot(*a.T) * np.hypot(*b.T) * np.hypot(*(a + b).T))

@@ -8,8 +8,12 @@ Contract of a case file (later solvers extend it, never break it):
 * scalar results live on those dimensions: ``theta_L``, ``theta_S``,
   ``theta_SL``, ``theta_SV`` (rad), forces, and the diagnostics
   ``converged`` (0/1), ``residual``, ``iterations``, ``wall_time`` (s);
-* profiles (later solvers) have their own dimension and are not part of
-  the study dataset;
+* DFT cases add the microscopic angle, forces, resolution numbers and a
+  Richardson estimate ``theta_L_error``; profiles have their own
+  dimensions and are not part of the study dataset: the three interfaces
+  as polylines from the contact line (``lv_x, lv_z`` on ``lv``, ``wet_x,
+  wet_z`` on ``wet``, ``dry_x, dry_z`` on ``dry``) and, on an elastic
+  solid, ``x_solid``, ``u_x``, ``u_z``, ``t_x``, ``t_z`` on ``solid``;
 * global attributes: ``Conventions``, ``source`` (with the wetsim version),
   ``history``, ``case`` (the case as JSON), ``resolution``, the numba
   environment;

@@ -126,10 +126,9 @@ def solve_dft_elastic(case):
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
     coarse_theta_L = contact_angles(coarse_problem, coarse, ell)[0]
-    P = problem.surface(solution.u)
+    _, _, P, lv, liquid, solid_boundary = problem.state(problem.join(solution.angles, solution.u))
     solid = problem.solid_shape(P)
-    lv, liquid = problem.interface(P).liquid(solution.angles)
-    traction = problem.traction(P, liquid, solid.boundary())
+    traction = problem.traction(P, liquid, solid_boundary)
     f_x, f_z = node_weights(problem.x) @ traction
     values = {
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,

@@ -44,6 +44,7 @@ ridge back in, with the sign of :func:`wetsim.stress.normal_stress`.
 import numpy as np
 
 from wetsim.domain import domain_integral
+from wetsim.geometry import menger_curvature
 from wetsim.potentials import beta as liquid_solid_ratio
 
 
@@ -173,12 +174,8 @@ def curvature(nodes):
     a :class:`wetsim.interface.SolidShape`).
     """
     nodes = np.asarray(nodes, dtype=np.float64)
-    steps = np.diff(nodes, axis=0)
-    units = steps / np.hypot(steps[:, 0], steps[:, 1])[:, None]
-    turn = units[:-1, 0] * units[1:, 1] - units[:-1, 1] * units[1:, 0]
-    span = nodes[2:] - nodes[:-2]
     kappa = np.zeros(len(nodes))
-    kappa[1:-1] = -2.0 * turn / np.hypot(span[:, 0], span[:, 1])
+    kappa[1:-1] = menger_curvature(nodes[:-2], nodes[1:-1], nodes[2:])
     return kappa
 
 
