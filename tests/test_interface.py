@@ -113,3 +113,19 @@ def test_nodes_follow_the_resolution():
     assert np.allclose(steps[s[:-1] < 2.0 - 1e-9], 0.1)
     assert np.all(steps[1:-1] / steps[:-2] <= 1.1 + 1e-12)
     assert len(resolution.refined(2).arclengths()) > 1.8 * len(s)
+
+
+def test_newton_keeps_the_last_finite_state():
+    """A residual that turns NaN along the step is backtracked, never accepted."""
+    from wetsim.newton import newton
+
+    def residual(z):
+        return np.array([np.nan if z[0] > 1.5 else z[0] ** 2 - 2.0])
+
+    def jacobian(z):
+        return np.array([[2.0 * z[0]]])
+
+    z, norm, _, _ = newton(residual, jacobian, [1.0], 1e-12, 50, (1, 10.0))
+    assert np.isfinite(z).all() and z[0] == pytest.approx(math.sqrt(2.0), abs=1e-10)
+    z, norm, _, _ = newton(lambda z: np.array([np.nan]), jacobian, [1.0], 1e-12, 5, (1, 10.0))
+    assert z[0] == 1.0 and not norm <= 1e-12

@@ -16,7 +16,9 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
     * ``stagnation``: give up when the max-norm has not halved over that
       many iterations.
 
-    Returns ``(z, max |residual|, iterations, history of max |residual|)``.
+    A non-finite Jacobian or step stops the iteration (not converged); a
+    non-finite trial residual is backtracked.  Returns ``(z, max |residual|,
+    iterations, history of max |residual|)``, z always the last finite state.
     """
     z = np.array(z0, dtype=float)
     r = residual(z)
@@ -29,8 +31,13 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
         iterations += 1
         fresh = factors is None
         if fresh:
-            factors = lu_factor(jacobian(z))
-        step = lu_solve(factors, -r)
+            matrix = jacobian(z)
+            if not np.all(np.isfinite(matrix)):
+                break                    # reported as not converged, never as a result
+            factors = lu_factor(matrix, check_finite=False)
+        step = lu_solve(factors, -r, check_finite=False)
+        if not np.all(np.isfinite(step)):
+            break
         biggest = np.max(np.abs(step[:n_limited]))
         if biggest > largest:
             step *= largest / biggest
@@ -40,9 +47,13 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
             trial = z + length * step
             trial_r = residual(trial)
             trial_merit = np.linalg.norm(trial_r)
+            if not np.isfinite(trial_merit):
+                trial_merit = np.inf     # an invalid shape: backtrack
             if trial_merit < (1 - 1e-4 * length) * merit or length < 1e-3:
                 break
             length *= 0.5
+        if not np.isfinite(trial_merit):
+            break                        # no finite state along the step: keep z
         if not reuse:
             factors = None
         elif not fresh and trial_merit > 0.25 * merit:
