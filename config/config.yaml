@@ -47,8 +47,21 @@ studies:
       h_over_a: [30]
       transmission: [normal]
 
+  saturation:
+    description: the deformation saturates when gamma/E reaches the layer thickness (Fig. 1c)
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    substrate:
+      kind: elastic
+      softness: {logspace: [0, 4, 9]}
+      h_over_a: [10, 100, 1000]
+      transmission: [normal]
+
 figures:
   fig1_profiles: {studies: [fig1]}
+  fig1c_saturation: {studies: [saturation]}
   fig2_liquid_vs_solid_angle: {studies: [fig2, fig4_dft]}
   fig4_angles_vs_softness: {studies: [fig4, fig4_dft]}
 

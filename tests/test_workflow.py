@@ -35,6 +35,7 @@ TINY = {
                                    "transmission": ["normal"]}},
     },
     "figures": {"fig1_profiles": {"studies": ["fig4_dft"]},
+                "fig1c_saturation": {"studies": ["fig4_dft"]},
                 "fig2_liquid_vs_solid_angle": {"studies": ["fig2", "fig4_dft"]},
                 "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]}},
     "tables": {"limits": {"studies": ["fig4", "fig4_dft"]},
@@ -118,7 +119,8 @@ def test_case_file_follows_the_contract(workdir):
 
 
 def test_figures_and_table_are_written(workdir):
-    for name in ("fig1_profiles", "fig2_liquid_vs_solid_angle", "fig4_angles_vs_softness"):
+    for name in ("fig1_profiles", "fig1c_saturation", "fig2_liquid_vs_solid_angle",
+                 "fig4_angles_vs_softness"):
         for suffix in (".pdf", ".png"):
             path = workdir / "results" / "figures" / f"{name}{suffix}"
             assert path.stat().st_size > 10_000

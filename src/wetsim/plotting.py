@@ -180,6 +180,43 @@ def fig1_profiles(datasets, cases, paths):
     _save(fig, paths)
 
 
+def fig1c_saturation(datasets, cases, paths):
+    """Paper Fig. 1c: the deformation saturates once gamma/E reaches the layer thickness h.
+
+    Left: the solid angle at ``measure_distance`` against softness, one
+    series per h; right: the ridge height over h against gamma/(E h).
+    """
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.8), layout="constrained")
+    for ds in datasets:
+        for selection, varying in _series(ds, "softness"):
+            sub = ds.sel(selection)
+            h = float(selection["h_over_a"])
+            color = f"C{list(ds.h_over_a.values).index(h) % 10}"
+            label = rf"$h/a$ = {h:g}, {selection['transmission']}"
+            style = dict(color=color, ls="-", marker="o")
+            x = sub.softness.values
+            _plot_series(left, x, sub.theta_S.values, sub.converged.values, style, label)
+            _plot_series(right, x / h, sub.ridge_height.values / h, sub.converged.values, style,
+                         label)
+            try:
+                neumann = wedge.neumann_angles(float(selection["theta_Y"]),
+                                               float(selection["gamma_SV"]))[1]
+                left.axhline(neumann, color="0.6", lw=0.8, ls=":")
+            except ValueError:
+                pass
+    left.set_xscale("log")
+    left.set_xlabel(r"softness $\gamma/(E a)$")
+    left.set_ylabel(r"$\theta_S$ at $\ell$ (rad)")
+    right.set_xscale("log")
+    right.set_yscale("log")
+    right.set_xlabel(r"$\gamma/(E h)$")
+    right.set_ylabel("ridge height / h")
+    right.axvline(1.0, color="0.6", lw=0.8, ls=":")
+    left.legend(fontsize=7)
+    fig.suptitle("Saturation of the elastic deformation when gamma/E reaches h", fontsize=10)
+    _save(fig, paths)
+
+
 def _darker(color):
     r, g, b = matplotlib.colors.to_rgb(color)
     return (0.55 * r, 0.55 * g, 0.55 * b)
@@ -187,6 +224,7 @@ def _darker(color):
 
 FIGURES = {
     "fig1_profiles": fig1_profiles,
+    "fig1c_saturation": fig1c_saturation,
     "fig2_liquid_vs_solid_angle": fig2_liquid_vs_solid_angle,
     "fig4_angles_vs_softness": fig4_angles_vs_softness,
 }

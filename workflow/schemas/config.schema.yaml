@@ -107,6 +107,11 @@ properties:
         additionalProperties: false
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
+      fig1c_saturation:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
       fig1_profiles:
         type: object
         additionalProperties: false
