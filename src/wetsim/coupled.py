@@ -333,20 +333,28 @@ class CoupledProblem:
         the Jacobian (an inexact Newton; the residual is exact).
         """
         ns = self.n_solid
-        for colour in range(5):
-            nodes = np.arange(colour, ns, 5)
+        nodes = np.arange(ns)
+        for owner, coord, change in self._coloured_changes(
+                P, 5, lambda moved: self.vectorial_part(moved, F)):
+            rows = np.flatnonzero(np.abs(nodes - owner) <= 2)
+            for comp in range(2):
+                dt[comp, rows, coord, owner[rows]] += change[rows, comp]
+
+    def _coloured_changes(self, P, stride, function):
+        """Central differences of ``function(P)`` (one row per node), moving every
+        ``stride``-th node at once; yields ``(owner, coord, change)``, ``owner[j]``
+        the moved node nearest to node j (the one its row responds to, for
+        functions whose rows depend on fewer than ``stride`` neighbours)."""
+        ns = self.n_solid
+        for colour in range(stride):
+            moved = np.arange(colour, ns, stride)
+            nearest = np.clip(np.round((np.arange(ns) - colour) / stride).astype(int), 0,
+                              len(moved) - 1)
             for coord in range(2):
                 plus, minus = P.copy(), P.copy()
-                plus[nodes, coord] += LOCAL_STEP
-                minus[nodes, coord] -= LOCAL_STEP
-                change = (self.vectorial_part(plus, F) - self.vectorial_part(minus, F)) / (
-                    2 * LOCAL_STEP)
-                owner = np.clip(np.round((np.arange(ns) - colour) / 5.0) * 5 + colour, 0, ns - 1)
-                owner = owner.astype(int)
-                near = np.abs(np.arange(ns) - owner) <= 2
-                rows = np.flatnonzero(near)
-                for comp in range(2):
-                    dt[comp, rows, coord, owner[rows]] += change[rows, comp]
+                plus[moved, coord] += LOCAL_STEP
+                minus[moved, coord] -= LOCAL_STEP
+                yield moved[nearest], coord, (function(plus) - function(minus)) / (2 * LOCAL_STEP)
 
     def _depth_derivatives(self, P, liquid, liquid_points, dt):
         """Add the part of d(-d(F t)/dx)/dY that comes from F's dependence on the shapes.
@@ -374,17 +382,10 @@ class CoupledProblem:
             gradient = domain_gradient(liquid, targets).reshape(len(chunk), len(depths), 2)
             dF[chunk, :, chunk] += -self.beta * np.einsum("cqk,q->ck", gradient, weights)
             normal_pull[chunk] = self.beta * np.einsum("cqk,q->ck", gradient, weights * depths)
-        for colour in range(3):
-            moved = np.arange(colour, ns, 3)
-            for coord in range(2):
-                plus, minus = P.copy(), P.copy()
-                plus[moved, coord] += LOCAL_STEP
-                minus[moved, coord] -= LOCAL_STEP
-                change = (surface_frames(plus)[1] - surface_frames(minus)[1]) / (2 * LOCAL_STEP)
-                for j in nodes:
-                    for k in (j - 1, j, j + 1):
-                        if 0 <= k < ns and k % 3 == colour:
-                            dF[j, coord, k] += normal_pull[j] @ change[j]
+        for owner, coord, change in self._coloured_changes(
+                P, 3, lambda moved: surface_frames(moved)[1]):
+            near = nodes[np.abs(nodes - owner[nodes]) <= 1]
+            dF[near, coord, owner[near]] += np.einsum("jk,jk->j", normal_pull[near], change[near])
         # -d(F t)/dx by central differences: node j feels F at j-1 and j+1
         tangents = surface_frames(P)[0]
         width = np.empty(ns)

@@ -151,62 +151,39 @@ def half_plane_scalar(z):
 
 
 @jit
-def _map_f(x):
+def _map(kernel, x):
+    """``kernel`` (a compiled scalar function) at every entry of the 1-D array ``x``."""
     out = np.empty_like(x)
     for i in range(x.size):
-        out[i] = f_scalar(x[i])
-    return out
-
-
-@jit
-def _map_P(x):
-    out = np.empty_like(x)
-    for i in range(x.size):
-        out[i] = P_scalar(x[i])
-    return out
-
-
-@jit
-def _map_Q(x):
-    out = np.empty_like(x)
-    for i in range(x.size):
-        out[i] = Q_scalar(x[i])
-    return out
-
-
-@jit
-def _map_half_plane(x):
-    out = np.empty_like(x)
-    for i in range(x.size):
-        out[i] = half_plane_scalar(x[i])
+        out[i] = kernel(x[i])
     return out
 
 
 def _apply(kernel, x):
     """Map a compiled scalar ``kernel`` over ``x``; float in, float out."""
     a = np.asarray(x, dtype=np.float64)
-    out = kernel(np.ascontiguousarray(a).ravel()).reshape(a.shape)
+    out = _map(kernel, np.ascontiguousarray(a).ravel()).reshape(a.shape)
     return float(out) if out.ndim == 0 else out
 
 
 def f(r):
     """Kernel ``f(r)`` of :func:`f_scalar` on an array of distances ``r >= 0`` (a)."""
-    return _apply(_map_f, r)
+    return _apply(f_scalar, r)
 
 
 def P(rho):
     """``P(rho) = int_0^rho s f(s) ds`` of :func:`P_scalar` on an array."""
-    return _apply(_map_P, rho)
+    return _apply(P_scalar, rho)
 
 
 def Q(rho):
     """``Q(rho) = P_inf - P(rho)`` of :func:`Q_scalar` on an array."""
-    return _apply(_map_Q, rho)
+    return _apply(Q_scalar, rho)
 
 
 def half_plane(z):
     """Half-plane potential ``h(z)`` of :func:`half_plane_scalar` (signed ``z``, a)."""
-    return _apply(_map_half_plane, z)
+    return _apply(half_plane_scalar, z)
 
 
 #: Liquid-liquid tension coefficient (``gamma``, the unit of tension).
