@@ -365,7 +365,7 @@ def main(argv=None):
     busy = {"before": cpu_busy_fraction()}   # other jobs, sampled while this script idles
     t_start = time.perf_counter()
     solve, default_solution = bench_solves(reps["solve"])   # also warms the normal cache
-    busy[f"after_solves"] = cpu_busy_fraction()
+    busy["after_solves"] = cpu_busy_fraction()
     print(f"solves done ({time.perf_counter() - t_start:.0f} s)", flush=True)
 
     problem = flat_problem("default")
@@ -375,11 +375,11 @@ def main(argv=None):
     agreement = check_agreement(problem, [start, converged, perturbed])
     residual = bench_residual(problem, converged, reps["residual"])
     threads = bench_threads(problem, converged, reps["residual"])
-    busy[f"after_residual"] = cpu_busy_fraction()
+    busy["after_residual"] = cpu_busy_fraction()
     print(f"residual benchmarks done ({time.perf_counter() - t_start:.0f} s)", flush=True)
 
     compile_ = bench_compile(reps["compile"])
-    busy[f"after_compile"] = cpu_busy_fraction()
+    busy["after_compile"] = cpu_busy_fraction()
     print(f"compile benchmarks done ({time.perf_counter() - t_start:.0f} s)", flush=True)
 
     result = {

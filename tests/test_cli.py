@@ -121,3 +121,15 @@ def test_bad_case_files_name_the_key(tmp_path, capsys, text, words):
     for word in words:
         assert word in err
     assert not out.exists()
+
+
+def test_solve_an_elastic_substrate_at_zero_softness_is_the_rigid_solid(tmp_path):
+    case = write_case(tmp_path, "model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\n"
+                                "substrate: {kind: elastic, softness: 0, h_over_a: 100}\n"
+                                "resolution: coarse\n")
+    out = tmp_path / "case.nc"
+    assert main(["solve", str(case), "-o", str(out)]) == 0
+    ds = open_case(out).squeeze()
+    assert int(ds.converged) == 1
+    assert float(ds.theta_L) == pytest.approx(0.96, abs=3e-3)
+    assert float(ds.theta_S) == pytest.approx(math.pi, abs=1e-12)

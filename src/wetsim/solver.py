@@ -65,8 +65,20 @@ def solve_analytic(case):
 def _rigid_interface(case, resolution):
     solid = SolidShape.wedge(case.substrate_angle)
     problem = LiquidInterface(case.theta_Y, solid, resolution)
-    guess = float(wedge.liquid_angle(case.substrate.theta_S, case.theta_Y))
+    guess = float(wedge.liquid_angle(case.substrate_angle, case.theta_Y))
     return solid, problem.solve(problem.straight(guess))
+
+
+def _richardson_error(theta_L, coarse_theta_L):
+    """Discretisation error of theta_L from a solve at twice the spacing (order DFT_ORDER)."""
+    return abs(theta_L - coarse_theta_L) / (2.0 ** DFT_ORDER - 1.0)
+
+
+def _interface_profiles(lv, wet, dry):
+    """The three interfaces as polylines from the contact line (case-file profiles)."""
+    return {f"{name}_{axis}": (name, nodes[:, column])
+            for name, nodes in (("lv", lv), ("wet", wet), ("dry", dry))
+            for column, axis in enumerate("xz")}
 
 
 def _resolution_values(resolution, nodes):
@@ -97,18 +109,15 @@ def solve_dft_rigid(case):
     values = {
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
         "theta_micro": interface.theta_micro, "f_x": float(f_x), "f_z": float(f_z),
-        "theta_L_error": abs(theta_L - coarse_theta_L) / (2.0 ** DFT_ORDER - 1.0),
+        "theta_L_error": _richardson_error(theta_L, coarse_theta_L),
         "measure_distance": ell,
         **_resolution_values(resolution, len(interface.lv)),
     }
     extent = arclengths[-1]
-    profiles = {
-        "lv_x": ("lv", interface.lv[:, 0]), "lv_z": ("lv", interface.lv[:, 1]),
-        "wet_x": ("wet", [solid.wet[0, 0], solid.wet[0, 0] + extent * solid.wet_direction[0]]),
-        "wet_z": ("wet", [solid.wet[0, 1], solid.wet[0, 1] + extent * solid.wet_direction[1]]),
-        "dry_x": ("dry", [solid.dry[0, 0], solid.dry[0, 0] + extent * solid.dry_direction[0]]),
-        "dry_z": ("dry", [solid.dry[0, 1], solid.dry[0, 1] + extent * solid.dry_direction[1]]),
-    }
+    profiles = _interface_profiles(
+        interface.lv,
+        np.stack([solid.wet[0], solid.wet[0] + extent * solid.wet_direction]),
+        np.stack([solid.dry[0], solid.dry[0] + extent * solid.dry_direction]))
     converged = interface.converged and coarse.converged
     return CaseResult(case, values, converged=converged, residual=interface.residual,
                       iterations=interface.iterations, wall_time=time.perf_counter() - start,
@@ -134,14 +143,12 @@ def solve_dft_elastic(case):
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
         "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
         "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
-        "theta_L_error": abs(theta_L - coarse_theta_L) / (2.0 ** DFT_ORDER - 1.0),
+        "theta_L_error": _richardson_error(theta_L, coarse_theta_L),
         "measure_distance": ell, "continuation_steps": steps,
         **_resolution_values(case.resolution, len(lv)),
     }
     profiles = {
-        "lv_x": ("lv", lv[:, 0]), "lv_z": ("lv", lv[:, 1]),
-        "wet_x": ("wet", solid.wet[:, 0]), "wet_z": ("wet", solid.wet[:, 1]),
-        "dry_x": ("dry", solid.dry[:, 0]), "dry_z": ("dry", solid.dry[:, 1]),
+        **_interface_profiles(lv, solid.wet, solid.dry),
         "x_solid": ("solid", problem.x), "u_x": ("solid", solution.u[:, 0]),
         "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
         "t_z": ("solid", traction[:, 1]),
