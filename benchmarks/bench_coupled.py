@@ -19,7 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_interface import BUSY_WARNING, cpu_busy_fraction, machine  # noqa: E402
 
-from wetsim.coupled import CoupledProblem, contact_angles, solve_with_continuation  # noqa: E402
+from wetsim.continuation import solve_with_continuation  # noqa: E402
+from wetsim.coupled import CoupledProblem, contact_angles  # noqa: E402
 from wetsim.resolution import PRESETS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -32,11 +33,11 @@ def solve(transmission, softness, resolution):
     start = time.perf_counter()
     problem = CoupledProblem(0.96, 1.0, softness, 1000.0, PRESETS[resolution],
                              transmission=transmission)
-    solution, steps = solve_with_continuation(problem, softness)
+    solution = solve_with_continuation(problem, softness)
     wall = time.perf_counter() - start
     theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
     return {"wall_time_s": wall, "theta_L": theta_L, "theta_S": theta_S,
-            "converged": solution.converged, "continuation_steps": steps,
+            "converged": solution.converged, "continuation_steps": solution.continuation_steps,
             "unknowns": problem.n_angles + 2 * problem.n_solid}
 
 

@@ -69,3 +69,4 @@ tables:
   limits: {studies: [fig4, fig4_dft]}
   fig2_dft_vs_eq3: {studies: [fig2]}
   fig4_dft_vs_analytic: {studies: [fig4_dft]}
+  saturation: {studies: [saturation]}

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from wetsim import wedge
-from wetsim.coupled import CoupledProblem, contact_angles, solve_with_continuation
+from wetsim.continuation import solve_with_continuation
+from wetsim.coupled import CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.resolution import PRESETS
 
@@ -17,7 +18,7 @@ COARSE = PRESETS["coarse"]
 def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE):
     problem = CoupledProblem(THETA_Y, 1.0, softness, h_over_a, resolution,
                              transmission=transmission)
-    solution, _ = solve_with_continuation(problem, softness)
+    solution = solve_with_continuation(problem, softness)
     return problem, solution
 
 
@@ -106,7 +107,7 @@ def test_vectorial_transmission_deforms_less_than_normal():
 def test_hard_cases_stay_stable(theta_Y, gamma_SV, transmission):
     """Wetting and non-wetting liquids on a thin, very soft layer: converged and ordered."""
     problem = CoupledProblem(theta_Y, gamma_SV, 100.0, 100.0, COARSE, transmission=transmission)
-    solution, _ = solve_with_continuation(problem, 100.0)
+    solution = solve_with_continuation(problem, 100.0)
     theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
     assert solution.converged and solution.residual < 1e-10
     assert np.all(np.isfinite(solution.u))

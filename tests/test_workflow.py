@@ -90,7 +90,7 @@ def test_dataset_holds_every_case_on_the_swept_dimensions(workdir):
 def test_study_with_two_models_marks_what_a_model_does_not_define(workdir):
     ds = io.open_study(workdir / "results" / "datasets" / "fig2.nc")
     assert set(ds.model.values) == {"analytic", "dft"}
-    assert "not defined by model analytic" in ds.theta_micro.attrs["comment"]
+    assert "not defined for model analytic" in ds.theta_micro.attrs["comment"]
     assert np.isfinite(ds.theta_micro.sel(model="dft")).all()
     assert (ds.converged == 1).all()
 

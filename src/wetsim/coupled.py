@@ -31,11 +31,10 @@ transmission adds ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
 The Jacobian is exact for the DFT blocks (boundary-motion derivatives of
 :mod:`wetsim.domain`), local finite differences for the continuum stress
 and the normals, and a central difference for the far-ray angle.
-Continuation in softness from the rigid solution gives the initial guesses.
+:mod:`wetsim.continuation` follows the solution from the rigid state.
 """
 
 import math
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -44,7 +43,6 @@ from wetsim import geometry
 from wetsim.domain import domain_gradient, domain_integral, vertex_derivatives
 from wetsim.elastic import influence_matrix
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
-from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
 from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
@@ -92,6 +90,8 @@ class CoupledSolution:
     converged: bool
     wall_time: float
     history: list = field(default_factory=list)
+    continuation_steps: int = 0     # steps of the continuation in softness
+    folds: int = 0                  # turning points of the branch passed on the way
 
 
 class CoupledProblem:
@@ -417,18 +417,7 @@ class CoupledProblem:
             out[offset] = ((zero, weight), (-weight, zero))
         return out
 
-    # -- solve -------------------------------------------------------------
-    def solve(self, z0):
-        """Newton from ``z0``, reusing Jacobians while they work (chord steps); never raises."""
-        start = time.perf_counter()
-        z, norm, iterations, history = newton(
-            self.residual, self.jacobian, z0, self.resolution.tolerance,
-            self.resolution.max_iterations, (self.n_angles, 0.3), reuse=True,
-            stagnation=STAGNATION)
-        angles, u = self.split(z)
-        return CoupledSolution(angles, u, norm, iterations, norm <= self.resolution.tolerance,
-                               time.perf_counter() - start, history)
-
+    # -- initial state ----------------------------------------------------
     def rigid_start(self):
         """Initial state: the equilibrium interface on the undeformed solid, u = 0."""
         u = np.zeros((self.n_solid, 2))
@@ -446,56 +435,3 @@ def contact_angles(problem, solution, ell):
     return geometry.contact_angles(solid.wet, solid.wet_direction, solid.dry,
                                    solid.dry_direction,
                                    geometry.direction(solution.angles[-1]), ell)
-
-
-#: Continuation in softness: first softness, first step and smallest step (decades).
-CONTINUATION_START = 1e-2
-CONTINUATION_STEP = 0.5
-CONTINUATION_MIN_STEP = 1.0 / 128.0
-#: Newton gives up on a continuation step when the residual has not halved
-#: over this many iterations (the step is then halved).
-STAGNATION = 8
-
-
-def solve_with_continuation(problem, target_softness, z_start=None):
-    """Solve at ``target_softness`` by continuation in log-softness from the rigid state.
-
-    Steps double after easy solves and halve after a failed one, restarting
-    from the last converged state with a secant predictor in log-softness.
-    Sets ``problem.softness``; returns ``(solution, steps)``, the solution
-    flagged converged or not (never raised).
-    """
-    start = time.perf_counter()
-    fallback = problem.rigid_start() if z_start is None else z_start
-    log_target = math.log10(target_softness)
-    log_s = min(math.log10(CONTINUATION_START), log_target)
-    step = CONTINUATION_STEP
-    converged = []            # the last two converged (log softness, state)
-    steps = 0
-    while True:
-        problem.softness = 10.0 ** log_s
-        solution = problem.solve(_predict(converged, log_s, fallback))
-        steps += 1
-        if solution.converged:
-            converged = (converged + [(log_s, problem.join(solution.angles, solution.u))])[-2:]
-            if log_s >= log_target:
-                break
-            if solution.iterations <= 5:
-                step = min(2.0 * step, CONTINUATION_STEP)
-        elif not converged or step <= CONTINUATION_MIN_STEP:
-            break
-        else:
-            step *= 0.5
-        log_s = min(converged[-1][0] + step, log_target)
-    solution.wall_time = time.perf_counter() - start
-    return solution, steps
-
-
-def _predict(converged, log_s, fallback):
-    """Secant extrapolation in log-softness of the last two converged states."""
-    if not converged:
-        return fallback
-    if len(converged) == 1:
-        return converged[-1][1]
-    (log_0, z_0), (log_1, z_1) = converged
-    return z_1 + (z_1 - z_0) * (log_s - log_1) / (log_1 - log_0)

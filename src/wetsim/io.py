@@ -65,8 +65,12 @@ METADATA = {
     "growth_ratio": ("1", "ratio of consecutive node spacings beyond the core"),
     "extent": ("a", "arclength of the last node of each interface"),
     "tolerance": ("1", "residual tolerance of Newton's method"),
+    "theta_S_at_h": ("rad", "solid angle between chords of arclength h (finite layer): the "
+                     "solid angle at the scale of the layer, paper Fig. 1c"),
     "ridge_height": ("a", "height of the solid at the contact line above the undeformed surface"),
     "continuation_steps": ("1", "steps of the continuation in softness"),
+    "continuation_folds": ("1", "turning points of the solution branch passed by the "
+                           "continuation (> 0: several solutions at some softness on the way)"),
     "x_solid": ("a", "material (undeformed) position of the solid surface nodes"),
     "u_x": ("a", "horizontal displacement of the solid surface"),
     "u_z": ("a", "vertical displacement of the solid surface"),
@@ -99,7 +103,8 @@ def case_dataset(result):
     shape = (1,) * len(PARAMETER_DIMS)
     data_vars = {}
     for name, value in scalars.items():
-        integer = name in ("converged", "iterations", "n_nodes", "continuation_steps")
+        integer = name in ("converged", "iterations", "n_nodes", "continuation_steps",
+                           "continuation_folds")
         dtype = np.int32 if integer else np.float64
         data_vars[name] = (PARAMETER_DIMS, np.full(shape, value, dtype=dtype))
     for name, (dim, values) in result.profiles.items():
@@ -155,6 +160,15 @@ def scalar_part(ds):
     return ds[keep].assign_coords(text)
 
 
+def _kind(part):
+    """The kind of case a variable may be undefined for, e.g. ``model dft, transmission none``."""
+    transmission = str(part.transmission.values[0])
+    kind = f"model {part.model.values[0]}, transmission {transmission}"
+    if transmission != "none" and math.isinf(float(part.h_over_a.values[0])):
+        kind += ", half-space"
+    return kind
+
+
 def combine_cases(paths, study):
     """Study dataset: the explicit combination of the scalar part of every case file.
 
@@ -164,11 +178,11 @@ def combine_cases(paths, study):
     parts = [scalar_part(open_case(p)) for p in sorted(paths)]
     ds = xr.combine_by_coords(parts, compat="no_conflicts", join="outer",
                               combine_attrs="drop_conflicts", data_vars="all", coords="different")
+    kinds = [_kind(p) for p in parts]
     for name, var in ds.data_vars.items():
-        missing = [str(m) for m in ds.model.values
-                   if not any(name in p and p.model.values[0] == m for p in parts)]
+        missing = sorted({kind for kind, p in zip(kinds, parts) if name not in p})
         if missing:
-            var.attrs["comment"] = f"not defined by model {', '.join(missing)}: NaN there"
+            var.attrs["comment"] = f"not defined for {'; '.join(missing)}: NaN there"
     expected = math.prod(ds.sizes[d] for d in PARAMETER_DIMS)
     if expected != len(parts):
         raise ValueError(f"study {study!r}: {len(parts)} cases do not fill the "

@@ -183,8 +183,9 @@ def fig1_profiles(datasets, cases, paths):
 def fig1c_saturation(datasets, cases, paths):
     """Paper Fig. 1c: the deformation saturates once gamma/E reaches the layer thickness h.
 
-    Left: the solid angle at ``measure_distance`` against softness, one
-    series per h; right: the ridge height over h against gamma/(E h).
+    Left: the solid angle at ``measure_distance`` (circles) and at the
+    layer scale h (squares, dashed) against gamma/(E h), one colour per h;
+    right: the ridge height over h against gamma/(E h).
     """
     fig, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.8), layout="constrained")
     for ds in datasets:
@@ -194,9 +195,12 @@ def fig1c_saturation(datasets, cases, paths):
             color = f"C{list(ds.h_over_a.values).index(h) % 10}"
             label = rf"$h/a$ = {h:g}, {selection['transmission']}"
             style = dict(color=color, ls="-", marker="o")
-            x = sub.softness.values
-            _plot_series(left, x, sub.theta_S.values, sub.converged.values, style, label)
-            _plot_series(right, x / h, sub.ridge_height.values / h, sub.converged.values, style,
+            x = sub.softness.values / h
+            _plot_series(left, x, sub.theta_S.values, sub.converged.values, style,
+                         label + r", $\ell$ = a")
+            _plot_series(left, x, sub.theta_S_at_h.values, sub.converged.values,
+                         dict(style, ls="--", marker="s", mfc="none"), label + r", $\ell$ = h")
+            _plot_series(right, x, sub.ridge_height.values / h, sub.converged.values, style,
                          label)
             try:
                 neumann = wedge.neumann_angles(float(selection["theta_Y"]),
@@ -205,14 +209,15 @@ def fig1c_saturation(datasets, cases, paths):
             except ValueError:
                 pass
     left.set_xscale("log")
-    left.set_xlabel(r"softness $\gamma/(E a)$")
+    left.set_xlabel(r"$\gamma/(E h)$")
     left.set_ylabel(r"$\theta_S$ at $\ell$ (rad)")
     right.set_xscale("log")
     right.set_yscale("log")
     right.set_xlabel(r"$\gamma/(E h)$")
     right.set_ylabel("ridge height / h")
     right.axvline(1.0, color="0.6", lw=0.8, ls=":")
-    left.legend(fontsize=7)
+    left.axvline(1.0, color="0.6", lw=0.8, ls=":")
+    left.legend(fontsize=6)
     fig.suptitle("Saturation of the elastic deformation when gamma/E reaches h", fontsize=10)
     _save(fig, paths)
 

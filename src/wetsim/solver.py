@@ -13,7 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry, wedge
-from wetsim.coupled import CoupledProblem, contact_angles, solve_with_continuation
+from wetsim.continuation import solve_with_continuation
+from wetsim.coupled import CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
 from wetsim.scene import Case
@@ -130,8 +131,8 @@ def solve_dft_elastic(case):
     The error estimate of theta_L compares with a solve at twice the spacing.
     """
     start = time.perf_counter()
-    problem, solution, steps = _coupled(case, case.resolution)
-    coarse_problem, coarse, _ = _coupled(case, case.resolution.refined(0.5))
+    problem, solution = _coupled(case, case.resolution)
+    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5))
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
     coarse_theta_L = contact_angles(coarse_problem, coarse, ell)[0]
@@ -144,9 +145,12 @@ def solve_dft_elastic(case):
         "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
         "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
         "theta_L_error": _richardson_error(theta_L, coarse_theta_L),
-        "measure_distance": ell, "continuation_steps": steps,
+        "measure_distance": ell, "continuation_steps": solution.continuation_steps,
+        "continuation_folds": solution.folds,
         **_resolution_values(case.resolution, len(lv)),
     }
+    if math.isfinite(case.h_over_a):
+        values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
     profiles = {
         **_interface_profiles(lv, solid.wet, solid.dry),
         "x_solid": ("solid", problem.x), "u_x": ("solid", solution.u[:, 0]),
@@ -164,8 +168,7 @@ def _coupled(case, resolution):
     problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
                              resolution, transmission=case.transmission,
                              horizontal_displacement=case.substrate.horizontal_displacement)
-    solution, steps = solve_with_continuation(problem, case.softness)
-    return problem, solution, steps
+    return problem, solve_with_continuation(problem, case.softness)
 
 
 def solve_dft(case):

@@ -141,6 +141,36 @@ def fig4_dft_vs_analytic(datasets):
     return FIG4_COLUMNS, rows
 
 
+SATURATION_COLUMNS = ("transmission", "theta_Y", "gamma_SV", "h_over_a", "softness",
+                      "softness_over_h", "converged", "theta_S", "theta_S_at_h",
+                      "theta_S_difference", "ridge_height_over_h")
+
+
+def saturation(datasets):
+    """Paper Fig. 1c: the solid angle at the scale h of the layer against the one at a.
+
+    When gamma/E reaches h (``softness_over_h`` of order 1 and above) the
+    deformation saturates and the paper states that the solid angle
+    measured at h becomes the microscopic one: ``theta_S_difference`` =
+    theta_S (at ``measure_distance``) - theta_S at h shows how closely.
+    """
+    rows = []
+    for ds in datasets:
+        for selection, series in _elastic_series(ds.sel(model=["dft"])):
+            h = float(selection["h_over_a"])
+            for i, s in enumerate(series.softness.values):
+                case = series.isel(softness=i)
+                theta_S, theta_S_at_h = float(case.theta_S), float(case.theta_S_at_h)
+                rows.append(dict(
+                    transmission=str(selection["transmission"]),
+                    theta_Y=float(selection["theta_Y"]), gamma_SV=float(selection["gamma_SV"]),
+                    h_over_a=h, softness=float(s), softness_over_h=float(s) / h,
+                    converged=int(case.converged), theta_S=theta_S, theta_S_at_h=theta_S_at_h,
+                    theta_S_difference=theta_S - theta_S_at_h,
+                    ridge_height_over_h=float(case.ridge_height) / h))
+    return SATURATION_COLUMNS, rows
+
+
 def _text(value):
     if isinstance(value, float):
         return "inf" if math.isinf(value) else f"{value:.6g}"
@@ -162,4 +192,4 @@ def write(table, csv_path, md_path):
 
 
 TABLES = {"limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3,
-          "fig4_dft_vs_analytic": fig4_dft_vs_analytic}
+          "fig4_dft_vs_analytic": fig4_dft_vs_analytic, "saturation": saturation}

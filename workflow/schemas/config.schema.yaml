@@ -136,3 +136,8 @@ properties:
         additionalProperties: false
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
+      saturation:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}

@@ -1,0 +1,158 @@
+"""Pseudo-arclength continuation of the coupled problem in log-softness.
+
+The solution branch ``y = (z, lambda)``, ``lambda = log10(softness)``, is
+followed from the rigid state at ``CONTINUATION_START`` to the target
+softness.  Every step solves the coupled residual ``R(z, lambda) = 0``
+(:mod:`wetsim.coupled`) together with one scalar constraint by Newton's
+method (Keller's bordered system):
+
+* a natural step fixes ``lambda`` (the first step, and the last one, which
+  lands exactly on the target);
+* an arclength step fixes the projection of ``y - y_last`` on the secant
+  of the last two states, ``(W tau) . (y - y_last) = ds``, so the branch is
+  followed through a turning point, where ``dR/dz`` is singular and a step
+  at fixed softness has no solution nearby.
+
+The metric ``W`` weighs ``lambda`` by 1 and each geometric unknown (the
+interface angles, ``u_z``, and ``u_x`` when it moves the surface) by its
+relative change per decade (root mean square), so that ``ds`` is about the
+change of ``lambda`` where the displacement grows like the softness, and a
+local change of shape (a turning point) still counts.  Turning points
+passed on the way are counted (``folds``): there the discrete problem has
+several solutions at one softness, and the one reported is the first
+reached from the rigid side.  Steps of ``ds`` much shorter than a fold can
+jump over it, so ``folds`` is a lower bound.
+"""
+
+import math
+import time
+
+import numpy as np
+
+from wetsim.coupled import CoupledSolution
+from wetsim.newton import newton
+
+#: First softness of the continuation; first and largest step, smallest step (ds,
+#: about decades of softness; the metric makes a fold about 1e-3 long).
+CONTINUATION_START = 1e-2
+CONTINUATION_STEP = 0.7
+CONTINUATION_MIN_STEP = 1e-4
+#: Steps after which the continuation gives up (reported as not converged).
+MAX_STEPS = 200
+#: Newton gives up on a step when the residual has not halved over this many
+#: iterations (the step is then halved); an easy step takes at most EASY.
+STAGNATION = 8
+EASY = 5
+#: Largest change of an interface angle per Newton iteration, rad.
+ANGLE_STEP_LIMIT = 0.3
+#: A natural step lands on the target log-softness to this precision.
+TARGET_TOLERANCE = 1e-12
+LN10 = math.log(10.0)
+
+
+def softness_derivative(problem, z):
+    """``dR/dlambda`` at ``z``: only ``R_S = u / softness - G t`` depends on softness."""
+    derivative = np.zeros_like(z)
+    derivative[problem.n_angles:] = -LN10 * z[problem.n_angles:] / problem.softness
+    return derivative
+
+
+def corrector(problem, y0, anchor, direction, value):
+    """Newton on ``R(z, lambda) = 0`` and ``direction . (y - anchor) = value`` from ``y0``.
+
+    Leaves ``problem.softness`` at the last iterate; returns a
+    :class:`CoupledSolution` and the final ``lambda``.
+    """
+    start = time.perf_counter()
+
+    def residual(y):
+        problem.softness = 10.0 ** y[-1]
+        return np.append(problem.residual(y[:-1]), direction @ (y - anchor) - value)
+
+    def jacobian(y):
+        problem.softness = 10.0 ** y[-1]
+        matrix = np.empty((len(y), len(y)))
+        matrix[:-1, :-1] = problem.jacobian(y[:-1])
+        matrix[:-1, -1] = softness_derivative(problem, y[:-1])
+        matrix[-1] = direction
+        return matrix
+
+    tolerance = problem.resolution.tolerance
+    y, norm, iterations, history = newton(
+        residual, jacobian, y0, tolerance, problem.resolution.max_iterations,
+        (problem.n_angles, ANGLE_STEP_LIMIT), reuse=True, stagnation=STAGNATION)
+    problem.softness = 10.0 ** y[-1]
+    angles, u = problem.split(y[:-1])
+    solution = CoupledSolution(angles, u, norm, iterations, norm <= tolerance,
+                               time.perf_counter() - start, history)
+    return solution, y[-1]
+
+
+def metric(problem, y):
+    """Diagonal weights ``W`` of the arclength at state ``y`` (module docstring)."""
+    geometric = np.ones(len(y), dtype=bool)
+    if not problem.horizontal_displacement:
+        geometric[problem.n_angles:problem.n_angles + problem.n_solid] = False  # u_x: an output
+    geometric[-1] = False
+    weights = np.zeros(len(y))
+    weights[geometric] = 1.0 / (LN10 ** 2 * np.count_nonzero(geometric)
+                                * (y[geometric] ** 2 + 1.0))
+    weights[-1] = 1.0
+    return weights
+
+
+def solve_with_continuation(problem, target_softness, z_start=None):
+    """Solve at ``target_softness`` by continuation in log-softness from the rigid state.
+
+    Steps double after easy solves (at most ``CONTINUATION_STEP``) and halve
+    after a failed one, from the last converged state with a secant
+    predictor.  Sets ``problem.softness``; returns the solution with
+    ``continuation_steps`` and ``folds``, flagged converged only when it
+    solves the target softness (never raised).
+    """
+    start = time.perf_counter()
+    log_target = math.log10(target_softness)
+    log_s = min(math.log10(CONTINUATION_START), log_target)
+    z0 = problem.rigid_start() if z_start is None else z_start
+    anchor = np.append(z0, log_s)
+    natural = np.zeros(len(anchor))
+    natural[-1] = 1.0
+    solution, log_s = corrector(problem, anchor, anchor, natural, 0.0)
+    branch = [np.append(problem.join(solution.angles, solution.u), log_s)] if solution.converged else []
+    steps, folds, ds = 1, 0, CONTINUATION_STEP
+    def reached(y):
+        return y[-1] >= log_target - TARGET_TOLERANCE
+
+    while branch and not reached(branch[-1]) and steps < MAX_STEPS and (
+            ds >= CONTINUATION_MIN_STEP):
+        steps += 1
+        last = branch[-1]
+        if len(branch) == 1:
+            tangent, weights = natural, natural
+        else:
+            weights = metric(problem, last)
+            secant = last - branch[0]
+            tangent = secant / math.sqrt(secant @ (weights * secant))
+        advance = ds * tangent[-1]
+        if len(branch) == 1 or last[-1] + advance >= log_target:
+            advance = min(advance, log_target - last[-1])
+            solution, log_s = corrector(problem, last + tangent * advance / tangent[-1], last,
+                                        natural, advance)
+        else:
+            solution, log_s = corrector(problem, last + ds * tangent, last, weights * tangent, ds)
+        if not solution.converged:
+            ds *= 0.5
+            continue
+        new = np.append(problem.join(solution.angles, solution.u), log_s)
+        if len(branch) == 2 and (new[-1] - last[-1]) * (last[-1] - branch[0][-1]) < 0.0:
+            folds += 1
+        branch = [last, new]
+        if solution.iterations <= EASY:
+            ds = min(2.0 * ds, CONTINUATION_STEP)
+    solution.converged = bool(branch) and solution.converged and reached(branch[-1])
+    if solution.converged:
+        problem.softness = target_softness
+    solution.wall_time = time.perf_counter() - start
+    solution.continuation_steps = steps
+    solution.folds = folds
+    return solution
