@@ -1,6 +1,5 @@
 """Pseudo-arclength continuation through turning points, on a branch known in closed form."""
 
-import math
 from types import SimpleNamespace
 
 import numpy as np

@@ -15,9 +15,11 @@ THETA_Y = 0.96
 COARSE = PRESETS["coarse"]
 
 
-def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE):
+def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE,
+            horizontal_displacement=False):
     problem = CoupledProblem(THETA_Y, 1.0, softness, h_over_a, resolution,
-                             transmission=transmission)
+                             transmission=transmission,
+                             horizontal_displacement=horizontal_displacement)
     solution = solve_with_continuation(problem, softness)
     return problem, solution
 
@@ -29,15 +31,18 @@ def net_traction(problem, solution):
     return node_weights(problem.x) @ traction
 
 
-@pytest.mark.parametrize("transmission", ["normal", "vectorial"])
-def test_jacobian_matches_finite_differences(transmission):
-    problem = CoupledProblem(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission)
+@pytest.mark.parametrize("transmission, horizontal_displacement",
+                         [("normal", False), ("vectorial", False), ("normal", True)])
+def test_jacobian_matches_finite_differences(transmission, horizontal_displacement):
+    problem = CoupledProblem(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission,
+                             horizontal_displacement=horizontal_displacement)
     rng = np.random.default_rng(2)
     z = problem.rigid_start()
     z[problem.n_angles:] += 0.05 * rng.standard_normal(2 * problem.n_solid)
     jac = problem.jacobian(z)
     step = 1e-6
     columns = [0, 3, problem.n_angles - 1, problem.n_angles + problem.c,
+               problem.n_angles + problem.c + 5,
                problem.n_angles + problem.n_solid + problem.c,
                problem.n_angles + problem.n_solid + problem.c - 7,
                problem.n_angles + problem.n_solid + problem.c + 30]
@@ -57,13 +62,15 @@ def test_small_softness_gives_young():
     assert abs(theta_S - math.pi) < 1e-2
 
 
-@pytest.mark.parametrize("softness, tolerance", [(1.0, 2e-3), (30.0, 5e-3)])
-def test_net_vertical_traction_is_the_liquid_pull(softness, tolerance):
+@pytest.mark.parametrize("softness, tolerance, horizontal_displacement",
+                         [(1.0, 2e-3, False), (30.0, 5e-3, False), (1.0, 2e-3, True)])
+def test_net_vertical_traction_is_the_liquid_pull(softness, tolerance, horizontal_displacement):
     """physics.md section 7: the solid carries the far-field pull of the interface.
 
     At the default resolution: coarser solid nodes inside the DFT region act
     as corners at scale a and add a spurious tension (about 1e-2 here)."""
-    problem, solution = coupled(softness, resolution=PRESETS["default"])
+    problem, solution = coupled(softness, resolution=PRESETS["default"],
+                                horizontal_displacement=horizontal_displacement)
     f_x, f_z = net_traction(problem, solution)
     far = solution.angles[-1]
     assert solution.converged

@@ -40,7 +40,8 @@ TINY = {
                 "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]}},
     "tables": {"limits": {"studies": ["fig4", "fig4_dft"]},
                "fig2_dft_vs_eq3": {"studies": ["fig2"]},
-               "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]}},
+               "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]},
+               "saturation": {"studies": ["fig4_dft"]}},
 }
 
 
@@ -101,11 +102,26 @@ def test_coupled_cases_carry_the_solid_and_the_fitted_closure(workdir):
     for name in ("u_x", "u_z", "t_x", "t_z", "x_solid"):
         assert case[name].dims == ("solid",) and "units" in case[name].attrs
     assert float(case.ridge_height.squeeze()) > 0.5
+    assert 0.0 < float(case.max_displacement_gradient.squeeze()) < math.inf
+    assert int(case.continuation_folds.squeeze()) == 0
     assert float(case.theta_S.squeeze()) < math.pi - 0.2
     rows = (workdir / "results" / "tables" / "fig4_dft_vs_analytic.csv").read_text().splitlines()
     header = rows[0].split(",")
     k_fit = {float(dict(zip(header, r.split(",")))["k_fit"]) for r in rows[1:]}
     assert len(k_fit) == 1 and 0.01 < k_fit.pop() < 10
+
+
+def test_saturation_table_compares_the_solid_angle_at_a_and_at_h(workdir):
+    table = (workdir / "results" / "tables" / "saturation.csv").read_text().splitlines()
+    header = table[0].split(",")
+    rows = [dict(zip(header, line.split(","))) for line in table[1:]]
+    assert [float(r["softness"]) for r in rows] == [0.1, 3.0]
+    for row in rows:
+        # gamma/(E h) << 1: the ridge is narrower than h, so the solid is flatter at h than at a
+        assert float(row["softness_over_h"]) < 0.1
+        assert float(row["theta_S"]) < float(row["theta_S_at_h"]) < math.pi
+        assert float(row["theta_S_difference"]) == pytest.approx(
+            float(row["theta_S"]) - float(row["theta_S_at_h"]), abs=1e-12)
 
 
 def test_case_file_follows_the_contract(workdir):

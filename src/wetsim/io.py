@@ -67,6 +67,8 @@ METADATA = {
     "tolerance": ("1", "residual tolerance of Newton's method"),
     "theta_S_at_h": ("rad", "solid angle between chords of arclength h (finite layer): the "
                      "solid angle at the scale of the layer, paper Fig. 1c"),
+    "max_displacement_gradient": ("1", "largest |du_x/dx|, |du_z/dx| on the surface: linear "
+                                  "elasticity assumes it small"),
     "ridge_height": ("a", "height of the solid at the contact line above the undeformed surface"),
     "continuation_steps": ("1", "steps of the continuation in softness"),
     "continuation_folds": ("1", "turning points of the solution branch passed by the "

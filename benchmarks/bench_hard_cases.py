@@ -1,0 +1,91 @@
+"""Hard corners of the coupled solver's range: do they converge, and at what cost?
+
+    .venv/bin/python benchmarks/bench_hard_cases.py
+
+The corners of issue 4's range (softness 1e-3 to 1e4, h/a 10 to 1e4) for
+both transmissions, and wetting and non-wetting liquids, at the 'default'
+resolution, each solved by continuation from the rigid state.  Per case:
+converged, residual, continuation steps, turning points passed (folds),
+wall time, the angles at a, the ridge height and the largest displacement
+gradient |du/dx| on the surface (linear elasticity assumes it small).  Writes
+``results/benchmarks/hard_cases.json`` and ``hard_cases.md``.
+"""
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_interface import BUSY_WARNING, cpu_busy_fraction, machine  # noqa: E402
+
+from wetsim.continuation import solve_with_continuation  # noqa: E402
+from wetsim.coupled import CoupledProblem, contact_angles  # noqa: E402
+from wetsim.resolution import PRESETS  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "results" / "benchmarks"
+#: (theta_Y, gamma_SV, transmission, softness, h_over_a)
+CASES = [
+    (0.96, 1.0, "normal", 1e-3, 10.0),
+    (0.96, 1.0, "vectorial", 1e-3, 1e4),
+    (0.96, 1.0, "normal", 1e4, 10.0),
+    (0.96, 1.0, "normal", 1e4, 1e4),
+    (0.96, 1.0, "vectorial", 1e4, 1000.0),
+    (0.96, 1.0, "vectorial", 1e4, 10.0),
+    (0.3, 1.0, "vectorial", 100.0, 100.0),
+    (2.4, 1.0, "normal", 1e3, 100.0),
+]
+
+
+def solve(theta_Y, gamma_SV, transmission, softness, h_over_a):
+    start = time.perf_counter()
+    problem = CoupledProblem(theta_Y, gamma_SV, softness, h_over_a, PRESETS["default"],
+                             transmission=transmission)
+    solution = solve_with_continuation(problem, softness)
+    wall = time.perf_counter() - start
+    theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
+    gradient = np.max(np.abs(np.diff(solution.u, axis=0)) / np.diff(problem.x)[:, None])
+    return {"theta_Y": theta_Y, "gamma_SV": gamma_SV, "transmission": transmission,
+            "softness": softness, "h_over_a": h_over_a, "converged": bool(solution.converged),
+            "residual": solution.residual, "continuation_steps": solution.continuation_steps,
+            "folds": solution.folds, "wall_time_s": wall, "theta_L": theta_L,
+            "theta_S": theta_S, "ridge_height": float(solution.u[problem.c, 1]),
+            "max_displacement_gradient": float(gradient)}
+
+
+def main():
+    OUT.mkdir(parents=True, exist_ok=True)
+    solve(0.96, 1.0, "normal", 1.0, 100.0)          # compile / load the numba cache first
+    busy_before = cpu_busy_fraction()
+    results = []
+    for case in CASES:
+        results.append(solve(*case))
+        print(results[-1], flush=True)
+    busy_after = cpu_busy_fraction()
+    record = {"machine": machine(), "busy_fraction_before": busy_before,
+              "busy_fraction_after": busy_after, "cases": results}
+    (OUT / "hard_cases.json").write_text(json.dumps(record, indent=2))
+    lines = ["# Hard cases of the coupled solver (default resolution)", "",
+             f"{record['machine']['cpu_model']}, nproc {record['machine']['nproc']}.", ""]
+    if max(busy_before or 0, busy_after or 0) > BUSY_WARNING:
+        lines += [f"**Warning: other jobs kept the cores busy ({busy_before:.0%} before, "
+                  f"{busy_after:.0%} after): timings unreliable.**", ""]
+    lines += ["| theta_Y | gamma_SV | transmission | softness | h/a | converged | residual | "
+              "steps | folds | wall time (s) | theta_L | theta_S | ridge height | max du/dx |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        lines.append(f"| {r['theta_Y']:g} | {r['gamma_SV']:g} | {r['transmission']} | "
+                     f"{r['softness']:g} | {r['h_over_a']:g} | {int(r['converged'])} | "
+                     f"{r['residual']:.1e} | {r['continuation_steps']} | {r['folds']} | "
+                     f"{r['wall_time_s']:.1f} | {r['theta_L']:.4f} | {r['theta_S']:.4f} | "
+                     f"{r['ridge_height']:.3g} | {r['max_displacement_gradient']:.3g} |")
+    (OUT / "hard_cases.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
