@@ -17,7 +17,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_interface import BUSY_WARNING, cpu_busy_fraction, machine  # noqa: E402
+from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402,E501
 
 from wetsim.continuation import solve_with_continuation  # noqa: E402
 from wetsim.coupled import CoupledProblem, contact_angles  # noqa: E402
@@ -25,7 +25,7 @@ from wetsim.resolution import PRESETS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "results" / "benchmarks"
-CASES = [("normal", 10.0), ("normal", 1000.0), ("vectorial", 10.0)]
+CASES = [("normal", 10.0), ("normal", 1000.0), ("vectorial", 10.0), ("vectorial", 1000.0)]
 RESOLUTIONS = ("coarse", "default", "fine")
 
 
@@ -60,17 +60,14 @@ def main():
     lines = ["# Coupled solver benchmark", "",
              f"{record['machine']['cpu_model']}, nproc {record['machine']['nproc']}; "
              "theta_Y = 0.96, gamma_SV = 1, h/a = 1000; errors against the 'fine' resolution.", ""]
-    if max(busy_before or 0, busy_after or 0) > BUSY_WARNING:
-        lines += [f"**Warning: other jobs kept the cores busy ({busy_before:.0%} before, "
-                  f"{busy_after:.0%} after): timings unreliable.**", ""]
-    lines += ["| transmission | softness | resolution | unknowns | wall time (s) | theta_L | "
-              "theta_S | error theta_L | error theta_S |", "|---|---|---|---|---|---|---|---|---|"]
-    for case in results:
-        for name, run in case["runs"].items():
-            lines.append(f"| {case['transmission']} | {case['softness']:g} | {name} | "
-                         f"{run['unknowns']} | {run['wall_time_s']:.2f} | {run['theta_L']:.5f} | "
-                         f"{run['theta_S']:.5f} | {run['error_theta_L_vs_fine']:.1e} | "
-                         f"{run['error_theta_S_vs_fine']:.1e} |")
+    lines += busy_lines(busy_before, busy_after)
+    lines += markdown_table(
+        ["transmission", "softness", "resolution", "unknowns", "wall time (s)", "theta_L",
+         "theta_S", "error theta_L", "error theta_S"],
+        [[case["transmission"], f"{case['softness']:g}", name, str(run["unknowns"]),
+          f"{run['wall_time_s']:.2f}", f"{run['theta_L']:.5f}", f"{run['theta_S']:.5f}",
+          f"{run['error_theta_L_vs_fine']:.1e}", f"{run['error_theta_S_vs_fine']:.1e}"]
+         for case in results for name, run in case["runs"].items()])
     (OUT / "coupled.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

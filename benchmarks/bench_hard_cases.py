@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_interface import BUSY_WARNING, cpu_busy_fraction, machine  # noqa: E402
+from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402,E501
 
 from wetsim.continuation import solve_with_continuation  # noqa: E402
 from wetsim.coupled import CoupledProblem, contact_angles  # noqa: E402
@@ -71,18 +71,15 @@ def main():
     (OUT / "hard_cases.json").write_text(json.dumps(record, indent=2))
     lines = ["# Hard cases of the coupled solver (default resolution)", "",
              f"{record['machine']['cpu_model']}, nproc {record['machine']['nproc']}.", ""]
-    if max(busy_before or 0, busy_after or 0) > BUSY_WARNING:
-        lines += [f"**Warning: other jobs kept the cores busy ({busy_before:.0%} before, "
-                  f"{busy_after:.0%} after): timings unreliable.**", ""]
-    lines += ["| theta_Y | gamma_SV | transmission | softness | h/a | converged | residual | "
-              "steps | folds | wall time (s) | theta_L | theta_S | ridge height | max du/dx |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in results:
-        lines.append(f"| {r['theta_Y']:g} | {r['gamma_SV']:g} | {r['transmission']} | "
-                     f"{r['softness']:g} | {r['h_over_a']:g} | {int(r['converged'])} | "
-                     f"{r['residual']:.1e} | {r['continuation_steps']} | {r['folds']} | "
-                     f"{r['wall_time_s']:.1f} | {r['theta_L']:.4f} | {r['theta_S']:.4f} | "
-                     f"{r['ridge_height']:.3g} | {r['max_displacement_gradient']:.3g} |")
+    lines += busy_lines(busy_before, busy_after)
+    lines += markdown_table(
+        ["theta_Y", "gamma_SV", "transmission", "softness", "h/a", "converged", "residual",
+         "steps", "folds", "wall time (s)", "theta_L", "theta_S", "ridge height", "max du/dx"],
+        [[f"{r['theta_Y']:g}", f"{r['gamma_SV']:g}", r["transmission"], f"{r['softness']:g}",
+          f"{r['h_over_a']:g}", str(int(r["converged"])), f"{r['residual']:.1e}",
+          str(r["continuation_steps"]), str(r["folds"]), f"{r['wall_time_s']:.1f}",
+          f"{r['theta_L']:.4f}", f"{r['theta_S']:.4f}", f"{r['ridge_height']:.3g}",
+          f"{r['max_displacement_gradient']:.3g}"] for r in results])
     (OUT / "hard_cases.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -283,6 +283,20 @@ def machine():
     }
 
 
+def busy_lines(busy_before, busy_after):
+    """Markdown warning when other jobs kept the cores busy around a run (empty when idle)."""
+    if max(busy_before or 0, busy_after or 0) <= BUSY_WARNING:
+        return []
+    return [f"**Warning: other jobs kept the cores busy ({busy_before:.0%} before, "
+            f"{busy_after:.0%} after): timings unreliable.**", ""]
+
+
+def markdown_table(header, rows):
+    """Markdown lines of a table: the header cells, then one list of cells per row."""
+    return (["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+            + ["| " + " | ".join(row) + " |" for row in rows])
+
+
 def fmt(seconds):
     return f"{seconds * 1e3:.1f} ms" if seconds < 1 else f"{seconds:.2f} s"
 

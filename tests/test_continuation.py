@@ -63,7 +63,7 @@ def test_folding_branch_has_two_turning_points():
 def test_continuation_follows_the_branch_through_both_turning_points():
     problem = FoldingProblem()
     solution = solve_with_continuation(problem, 1.0)
-    assert solution.converged and solution.residual < 1e-12
+    assert solution.converged is True and solution.residual < 1e-12
     assert solution.folds == 2
     assert problem.softness == 1.0
     assert solution.u[0, 1] == pytest.approx(branch_root(1.0, 100.0, 2000.0), abs=1e-10)

@@ -149,7 +149,7 @@ def solve_with_continuation(problem, target_softness, z_start=None):
         branch = [last, new]
         if solution.iterations <= EASY:
             ds = min(2.0 * ds, CONTINUATION_STEP)
-    solution.converged = bool(branch) and solution.converged and reached(branch[-1])
+    solution.converged = bool(branch and solution.converged and reached(branch[-1]))
     if solution.converged:
         problem.softness = target_softness
     solution.wall_time = time.perf_counter() - start
