@@ -118,8 +118,11 @@ def solve_with_continuation(problem, target_softness, z_start=None):
     natural = np.zeros(len(anchor))
     natural[-1] = 1.0
     solution, log_s = corrector(problem, anchor, anchor, natural, 0.0)
-    branch = [np.append(problem.join(solution.angles, solution.u), log_s)] if solution.converged else []
+    branch = []                   # the last two converged states (z, lambda)
+    if solution.converged:
+        branch = [np.append(problem.join(solution.angles, solution.u), log_s)]
     steps, folds, ds = 1, 0, CONTINUATION_STEP
+
     def reached(y):
         return y[-1] >= log_target - TARGET_TOLERANCE
 
@@ -128,7 +131,7 @@ def solve_with_continuation(problem, target_softness, z_start=None):
         steps += 1
         last = branch[-1]
         if len(branch) == 1:
-            tangent, weights = natural, natural
+            tangent = natural
         else:
             weights = metric(problem, last)
             secant = last - branch[0]
