@@ -184,7 +184,7 @@ def fig1c_saturation(datasets, cases, paths):
     """Paper Fig. 1c: the deformation saturates once gamma/E reaches the layer thickness h.
 
     Left: the solid angle at ``measure_distance`` (circles) and at the
-    layer scale h (squares, dashed) against gamma/(E h), one colour per h;
+    layer scale h (squares) against gamma/(E h), one colour per h;
     right: the ridge height over h against gamma/(E h).
     """
     fig, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.8), layout="constrained")
@@ -199,7 +199,7 @@ def fig1c_saturation(datasets, cases, paths):
             _plot_series(left, x, sub.theta_S.values, sub.converged.values, style,
                          label + r", $\ell$ = a")
             _plot_series(left, x, sub.theta_S_at_h.values, sub.converged.values,
-                         dict(style, ls="--", marker="s", mfc="none"), label + r", $\ell$ = h")
+                         dict(style, marker="s"), label + r", $\ell$ = h")
             _plot_series(right, x, sub.ridge_height.values / h, sub.converged.values, style,
                          label)
             try:
