@@ -210,35 +210,41 @@ def _inner_radius(d):
 
 
 @jit
-def _inner_remainder(d, t1, na, nb, gl_x, gl_w):
-    """``int_na^nb g(sqrt(d^2 + t^2)) dt`` on the inner piece, ``t = t1 sin(theta)``."""
+def _inner_interval(t1, na, nb):
+    """Midpoint and half-width in ``theta`` of the inner piece ``[na, nb]``, ``t = t1 sin(theta)``."""
     theta_a = math.asin(na / t1)
     theta_b = math.asin(nb / t1)
-    half = 0.5 * (theta_b - theta_a)
-    mid = 0.5 * (theta_b + theta_a)
+    return 0.5 * (theta_b + theta_a), 0.5 * (theta_b - theta_a)
+
+
+@jit
+def _inner_node(d, t1, mid, half, x):
+    """``(t, rho, dt/dtheta)`` at the Gauss-Legendre abscissa ``x`` of the inner piece."""
+    theta = mid + half * x
+    t = t1 * math.sin(theta)
+    return t, min(math.sqrt(d * d + t * t), 1.0), t1 * math.cos(theta)
+
+
+@jit
+def _inner_remainder(d, t1, na, nb, gl_x, gl_w):
+    """``int_na^nb g(sqrt(d^2 + t^2)) dt`` on the inner piece, ``t = t1 sin(theta)``."""
+    mid, half = _inner_interval(t1, na, nb)
     total = 0.0
     for k in range(gl_x.size):
-        theta = mid + half * gl_x[k]
-        t = t1 * math.sin(theta)
-        rho = min(math.sqrt(d * d + t * t), 1.0)
-        total += gl_w[k] * q_remainder_scalar(rho) * t1 * math.cos(theta)
+        _, rho, jacobian = _inner_node(d, t1, mid, half, gl_x[k])
+        total += gl_w[k] * q_remainder_scalar(rho) * jacobian
     return half * total
 
 
 @jit
 def _inner_moments(d, t1, na, nb, gl_x, gl_w):
     """``(int f dt, int f t dt)`` over the inner piece ``[na, nb]``, ``t = t1 sin(theta)``."""
-    theta_a = math.asin(na / t1)
-    theta_b = math.asin(nb / t1)
-    half = 0.5 * (theta_b - theta_a)
-    mid = 0.5 * (theta_b + theta_a)
+    mid, half = _inner_interval(t1, na, nb)
     m0 = 0.0
     m1 = 0.0
     for k in range(gl_x.size):
-        theta = mid + half * gl_x[k]
-        t = t1 * math.sin(theta)
-        rho = min(math.sqrt(d * d + t * t), 1.0)
-        wf = gl_w[k] * f_scalar(rho) * t1 * math.cos(theta)
+        t, rho, jacobian = _inner_node(d, t1, mid, half, gl_x[k])
+        wf = gl_w[k] * f_scalar(rho) * jacobian
         m0 += wf
         m1 += wf * t
     return half * m0, half * m1
