@@ -16,8 +16,6 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402,E501
@@ -48,13 +46,12 @@ def solve(theta_Y, gamma_SV, transmission, softness, h_over_a):
     solution = solve_with_continuation(problem, softness)
     wall = time.perf_counter() - start
     theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
-    gradient = np.max(np.abs(np.diff(solution.u, axis=0)) / np.diff(problem.x)[:, None])
     return {"theta_Y": theta_Y, "gamma_SV": gamma_SV, "transmission": transmission,
             "softness": softness, "h_over_a": h_over_a, "converged": bool(solution.converged),
             "residual": solution.residual, "continuation_steps": solution.continuation_steps,
             "folds": solution.folds, "wall_time_s": wall, "theta_L": theta_L,
             "theta_S": theta_S, "ridge_height": float(solution.u[problem.c, 1]),
-            "max_displacement_gradient": float(gradient)}
+            "max_displacement_gradient": problem.displacement_gradient(solution.u)}
 
 
 def main():

@@ -20,7 +20,7 @@ change of ``lambda`` where the displacement grows like the softness, and a
 local change of shape (a turning point) still counts.  Turning points
 passed on the way are counted (``folds``): there the discrete problem has
 several solutions at one softness, and the one reported is the first
-reached from the rigid side.  Steps of ``ds`` much shorter than a fold can
+reached from the rigid side.  A step of ``ds`` much longer than a fold can
 jump over it, so ``folds`` is a lower bound.
 """
 
@@ -61,7 +61,7 @@ def corrector(problem, y0, anchor, direction, value):
     """Newton on ``R(z, lambda) = 0`` and ``direction . (y - anchor) = value`` from ``y0``.
 
     Leaves ``problem.softness`` at the last iterate; returns a
-    :class:`CoupledSolution` and the final ``lambda``.
+    :class:`CoupledSolution` and the final ``y``.
     """
     start = time.perf_counter()
 
@@ -85,7 +85,7 @@ def corrector(problem, y0, anchor, direction, value):
     angles, u = problem.split(y[:-1])
     solution = CoupledSolution(angles, u, norm, iterations, norm <= tolerance,
                                time.perf_counter() - start, history)
-    return solution, y[-1]
+    return solution, y
 
 
 def metric(problem, y):
@@ -117,10 +117,8 @@ def solve_with_continuation(problem, target_softness, z_start=None):
     anchor = np.append(z0, log_s)
     natural = np.zeros(len(anchor))
     natural[-1] = 1.0
-    solution, log_s = corrector(problem, anchor, anchor, natural, 0.0)
-    branch = []                   # the last two converged states (z, lambda)
-    if solution.converged:
-        branch = [np.append(problem.join(solution.angles, solution.u), log_s)]
+    solution, y = corrector(problem, anchor, anchor, natural, 0.0)
+    branch = [y] if solution.converged else []   # the last two converged states (z, lambda)
     steps, folds, ds = 1, 0, CONTINUATION_STEP
 
     def reached(y):
@@ -139,14 +137,13 @@ def solve_with_continuation(problem, target_softness, z_start=None):
         advance = ds * tangent[-1]
         if len(branch) == 1 or last[-1] + advance >= log_target:
             advance = min(advance, log_target - last[-1])
-            solution, log_s = corrector(problem, last + tangent * advance / tangent[-1], last,
-                                        natural, advance)
+            solution, new = corrector(problem, last + tangent * advance / tangent[-1], last,
+                                      natural, advance)
         else:
-            solution, log_s = corrector(problem, last + ds * tangent, last, weights * tangent, ds)
+            solution, new = corrector(problem, last + ds * tangent, last, weights * tangent, ds)
         if not solution.converged:
             ds *= 0.5
             continue
-        new = np.append(problem.join(solution.angles, solution.u), log_s)
         if len(branch) == 2 and (new[-1] - last[-1]) * (last[-1] - branch[0][-1]) < 0.0:
             folds += 1
         branch = [last, new]

@@ -417,6 +417,10 @@ class CoupledProblem:
             out[offset] = ((zero, weight), (-weight, zero))
         return out
 
+    def displacement_gradient(self, u):
+        """Largest ``|du_x/dx|``, ``|du_z/dx|`` on the surface: linear elasticity assumes it small."""
+        return float(np.max(np.abs(np.diff(u, axis=0)) / np.diff(self.x)[:, None]))
+
     # -- initial state ----------------------------------------------------
     def rigid_start(self):
         """Initial state: the equilibrium interface on the undeformed solid, u = 0."""

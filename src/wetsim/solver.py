@@ -149,8 +149,7 @@ def solve_dft_elastic(case):
         "continuation_folds": solution.folds,
         **_resolution_values(case.resolution, len(lv)),
     }
-    values["max_displacement_gradient"] = float(np.max(
-        np.abs(np.diff(solution.u, axis=0)) / np.diff(problem.x)[:, None]))
+    values["max_displacement_gradient"] = problem.displacement_gradient(solution.u)
     if math.isfinite(case.h_over_a):
         values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
     profiles = {
