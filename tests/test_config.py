@@ -2,14 +2,19 @@
 
 import copy
 import math
+import re
+from dataclasses import fields, replace
 from pathlib import Path
 
 import pytest
 import yaml
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from wetsim.resolution import KNOBS, PRESETS, Resolution, resolution_from
 from wetsim.scene import ParameterError, case_from_mapping
-from wetsim.study import expand_config
+from wetsim.study import (FIXED_SUBSTRATE_KEYS, STUDY_KEYS, SWEPT_SUBSTRATE_KEYS, expand_config,
+                          time_limits)
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -20,6 +25,16 @@ def check(config):
     """What the pipeline does at load time: the schema, then the case grid."""
     validate(config, str(SCHEMA))
     return expand_config(config)[0]
+
+
+def schema_check(config):
+    """The schema alone (workflow/rules/common.smk applies it before wetsim.study)."""
+    validate(copy.deepcopy(config), str(SCHEMA))
+
+
+def code_check(config):
+    """wetsim.study alone, without the schema: the Python validation must stand on its own."""
+    return expand_config(copy.deepcopy(config))[0]
 
 
 def test_default_config_is_valid():
@@ -55,27 +70,64 @@ def test_out_of_range_values_name_the_key_and_range(path, value, words):
     assert f"studies.{path[1]}" in message
 
 
-@pytest.mark.parametrize("path, value", [
-    (("studies", "fig4", "typo_key"), 1.0),
-    (("studies", "fig4", "substrate", "softnes"), [1.0]),
-    (("unknown_top_level",), 1),
+@pytest.mark.parametrize("path, value, code_refuses", [
+    (("studies", "fig4", "typo_key"), 1.0, True),
+    (("studies", "fig4", "substrate", "softnes"), [1.0], True),
+    (("studies", "fig2", "substrate", "softness"), [1.0], True),   # not a rigid key
+    (("unknown_top_level",), 1, False),        # only the schema sees the top level
 ])
-def test_unknown_keys_are_refused(path, value):
-    with pytest.raises(Exception) as error:
-        check(_edit(path, value))
-    assert path[-1] in str(error.value)
+def test_unknown_keys_are_refused(path, value, code_refuses):
+    config = _edit(path, value)
+    with pytest.raises(WorkflowError, match=rf"'{path[-1]}' was unexpected"):
+        schema_check(config)
+    if code_refuses:
+        where = ".".join(path[:-1])
+        with pytest.raises(ParameterError, match=rf"{re.escape(where)}: unknown key '{path[-1]}'"):
+            code_check(config)
 
 
-@pytest.mark.parametrize("path, value", [
-    (("studies", "fig4", "theta_Y"), "0.96"),
-    (("studies", "fig4", "substrate", "transmission"), ["elastic"]),
-    (("studies", "fig4", "substrate", "softness"), {"logspace": [-2, 3, 2.5]}),
-    (("studies", "fig4", "models"), ["magic"]),
+@pytest.mark.parametrize("path, value, schema_says, code_says", [
+    (("studies", "fig4", "theta_Y"), "0.96", r"'0\.96' is not of type 'number', 'array', 'object'",
+     r"theta_Y: expected a number, got '0\.96'"),
+    (("studies", "fig4", "substrate", "transmission"), ["elastic"],
+     r"'elastic' is not one of \['normal', 'vectorial'\]",
+     r"substrate\.transmission = 'elastic' is not one of normal, vectorial"),
+    (("studies", "fig4", "substrate", "transmission"), "elastic",
+     r"'elastic' is not one of \['normal', 'vectorial'\]",
+     r"substrate\.transmission = 'elastic' is not one of normal, vectorial"),
+    (("studies", "fig4", "substrate", "softness"), {"logspace": [-2, 3, 2.5]},
+     r"2\.5 is not of type 'integer'",
+     r"studies\.fig4\.substrate\.softness\.logspace: expected \[start, stop, num\]"),
+    (("studies", "fig4", "models"), ["magic"], r"'magic' is not one of \['analytic', 'dft'\]",
+     r"model = 'magic' is not one of analytic, dft"),
+    (("studies", "fig4", "substrate", "kind"), "plastic",
+     r"'plastic' is not one of \['rigid', 'elastic'\]",
+     r"studies\.fig4\.substrate\.kind must be one of rigid, elastic"),
 ])
-def test_wrong_types_are_refused(path, value):
-    with pytest.raises(Exception) as error:
-        check(_edit(path, value))
-    assert "valid" in str(error.value).lower() or path[-1] in str(error.value)
+def test_wrong_types_are_refused(path, value, schema_says, code_says):
+    """Each layer refuses the value with its own message, naming it."""
+    config = _edit(path, value)
+    with pytest.raises(WorkflowError, match=schema_says):
+        schema_check(config)
+    with pytest.raises(ParameterError, match=code_says):
+        code_check(config)
+
+
+@pytest.mark.parametrize("path, value, schema_says, code_says", [
+    (("time_limit",), 0, "0 is less than the minimum of 1",
+     r"time_limit = 0 is outside the allowed range \[1, inf\)"),
+    (("studies", "fig2", "time_limit"), -5, "-5 is less than the minimum of 1",
+     r"studies\.fig2\.time_limit = -5 is outside the allowed range \[1, inf\)"),
+    (("studies", "fig2", "time_limit"), 2.5, "2.5 is not of type 'integer'",
+     r"studies\.fig2\.time_limit = 2\.5: expected whole seconds"),
+])
+def test_a_time_limit_below_one_second_or_not_whole_is_refused(path, value, schema_says,
+                                                                code_says):
+    config = _edit(path, value)
+    with pytest.raises(WorkflowError, match=schema_says):
+        schema_check(config)
+    with pytest.raises(ParameterError, match=code_says):
+        time_limits(config, *expand_config(config))
 
 
 def test_case_ids_are_stable_and_readable():
@@ -157,12 +209,198 @@ def test_dft_outside_its_softness_range_is_refused():
         check(config)
 
 
-@pytest.mark.parametrize("resolution, words", [
-    ({"spacing_at_line": -0.1}, ["resolution.spacing_at_line", "(0, 1]"]),
-    ({"extent": 5.0}, ["resolution.extent", "[10, 1e8]"]),
+@pytest.mark.parametrize("resolution, schema_says, code_says", [
+    ({"spacing_at_line": -0.1}, r"-0\.1 is less than or equal to the minimum of 0",
+     r"resolution\.spacing_at_line = -0\.1 is outside the allowed range \(0, 1\]"),
+    ({"extent": 5.0}, r"5\.0 is less than the minimum of 10",
+     r"resolution\.extent = 5\.0 is outside the allowed range \[10, 1e8\]"),
 ])
-def test_bad_resolution_names_the_key(resolution, words):
-    with pytest.raises(ParameterError) as error:
-        check(_edit(("studies", "fig2", "resolution"), resolution))
-    for word in words:
-        assert word in str(error.value)
+def test_bad_resolution_names_the_key(resolution, schema_says, code_says):
+    config = _edit(("studies", "fig2", "resolution"), resolution)
+    key = next(iter(resolution))
+    with pytest.raises(WorkflowError, match=schema_says) as error:
+        schema_check(config)
+    assert f"['studies']['fig2']['resolution']['{key}']" in str(error.value)
+    with pytest.raises(ParameterError, match=code_says):
+        code_check(config)
+
+
+# -- the schema and the Python validation accept the same keys and ranges -------------
+
+def _schema():
+    return yaml.safe_load(SCHEMA.read_text())
+
+
+def _explicit_resolution_schema():
+    return _schema()["$defs"]["resolution"]["else"]["else"]["properties"]
+
+
+def test_the_schema_knows_every_key_the_code_accepts():
+    """Keys of the schema against the code's own lists (wetsim.study, wetsim.resolution)."""
+    defs = _schema()["$defs"]
+    assert set(defs["study"]["properties"]) == STUDY_KEYS
+    branches = {b["if"]["properties"]["kind"]["const"]: set(b["then"]["properties"])
+                for b in defs["study"]["properties"]["substrate"]["allOf"]}
+    assert branches == {kind: {"kind", *SWEPT_SUBSTRATE_KEYS[kind], *FIXED_SUBSTRATE_KEYS[kind]}
+                        for kind in SWEPT_SUBSTRATE_KEYS}
+    assert set(_explicit_resolution_schema()) == {f.name for f in fields(Resolution)} | {"preset"}
+    ladders = _schema()["properties"]["convergence"]["properties"]["ladders"]["properties"]
+    assert set(ladders) == set(KNOBS) | {"refinement"}
+
+
+#: Values on both sides of every bound of wetsim.resolution.Resolution.__post_init__.
+RESOLUTION_EDGES = [
+    ("spacing_at_line", v) for v in (0.0, 1e-9, 1.0, 1.0 + 1e-9)] + [
+    (k, v) for k in ("growth_ratio", "solid_growth_ratio") for v in (1 - 1e-9, 1.0, 4.0, 4 + 1e-9)] + [
+    ("dft_extent", v) for v in (1 - 1e-9, 1.0, 100.0, 100 + 1e-7)] + [
+    ("core", v) for v in (-1e-9, 0.0, 10.0)] + [
+    ("extent", v) for v in (10 - 1e-9, 10.0, 1e8, 1e8 * (1 + 1e-9))] + [
+    ("tolerance", v) for v in (0.0, 1e-300, 1e-3 * (1 - 1e-9), 1e-3)] + [
+    ("max_iterations", v) for v in (0, 1, 2.5, 60)]
+
+
+@pytest.mark.parametrize("key, value", RESOLUTION_EDGES)
+def test_schema_and_code_agree_on_the_resolution_ranges(key, value):
+    """Either both accept a value or both refuse it, at each bound of each range."""
+    config = _edit(("studies", "fig2", "resolution"), {key: value})
+    try:
+        schema_check(config)
+        schema_accepts = True
+    except WorkflowError:
+        schema_accepts = False
+    try:
+        resolution = resolution_from({key: value})
+        code_accepts = True
+    except ParameterError:
+        code_accepts = False
+    assert schema_accepts == code_accepts, (key, value, schema_accepts, code_accepts)
+    if code_accepts:
+        assert getattr(resolution, key) == value
+
+
+# -- every key the README documents is accepted ---------------------------------------
+
+README = (ROOT / "README.md").read_text()
+
+#: The minimal study that the README's keys are added to, one at a time.
+BASE = {"studies": {"s": {"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}}},
+        "figures": {}, "tables": {}}
+ELASTIC = {"kind": "elastic", "softness": [0.0, 1.0]}
+
+#: README key -> (the path it is set at in BASE, an example value).
+README_KEYS = {
+    # top level (README Tour: time_limit, the convergence section, closure_k, scenes)
+    "time_limit": (("time_limit",), 600),
+    "closure_k": (("closure_k",), 0.3),
+    "scene": (("scene",), "config/scenes/paper.yaml"),
+    "convergence": (("convergence",), {
+        "cases": {"flat": {"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}},
+                  "soft": {"theta_Y": 0.96, "gamma_SV": 1.0,
+                           "substrate": {"kind": "elastic", "softness": 10, "h_over_a": 1000,
+                                         "transmission": "vectorial"}}},
+        "ladders": {"refinement": [0.5, 1, 2], "spacing_at_line": [0.2, 0.1, 0.05],
+                    "growth_ratio": [1.12, 1.06, 1.03], "extent": [250, 500, 1000],
+                    "solid_growth_ratio": [1.48, 1.24, 1.12], "dft_extent": [1.5, 3, 6],
+                    "tolerance": [1e-5, 1e-7, 1e-9]}}),
+    "figures": (("figures",), {name: {"studies": ["s"]} for name in (
+        "fig1_profiles", "fig1c_saturation", "fig2_liquid_vs_solid_angle",
+        "fig4_angles_vs_softness")}),
+    "tables": (("tables",), {name: {"studies": ["s"]} for name in (
+        "limits", "fig2_dft_vs_eq3", "fig4_dft_vs_analytic", "saturation", "stress")}),
+    # study keys
+    "models": (("studies", "s", "models"), ["analytic", "dft"]),
+    "theta_Y": (("studies", "s", "theta_Y"), [0.5, 0.96]),
+    "gamma_SV": (("studies", "s", "gamma_SV"), [1.0, 1.5]),
+    "measure_distance": (("studies", "s", "measure_distance"), 2.0),
+    "study.time_limit": (("studies", "s", "time_limit"), 300),
+    "linspace": (("studies", "s", "theta_Y"), {"linspace": [0.5, 1.0, 3]}),
+    "logspace": (("studies", "s", "gamma_SV"), {"logspace": [0, 1, 3]}),
+    # substrate keys
+    "theta_S": (("studies", "s", "substrate"), {"kind": "rigid", "theta_S": [2.0, math.pi]}),
+    "softness": (("studies", "s", "substrate"), ELASTIC),
+    "h_over_a": (("studies", "s", "substrate"), {**ELASTIC, "h_over_a": [10, math.inf]}),
+    "transmission": (("studies", "s", "substrate"),
+                     {**ELASTIC, "transmission": ["normal", "vectorial"]}),
+    "horizontal_displacement": (("studies", "s", "substrate"),
+                                {**ELASTIC, "horizontal_displacement": True}),
+    # resolution: presets, explicit values over a preset, a target error
+    **{f"resolution={name}": (("studies", "s", "resolution"), name)
+       for name in ("fast", "default", "accurate", "coarse", "fine")},
+    **{f"resolution.{key}": (("studies", "s", "resolution"), {key: value}) for key, value in (
+        ("spacing_at_line", 0.1), ("growth_ratio", 1.06), ("core", 2.0),
+        ("extent", 1000.0), ("solid_growth_ratio", 1.24), ("dft_extent", 3.0),
+        ("tolerance", 1e-9), ("max_iterations", 40), ("target_error", 1e-3))},
+}
+#: Keys the README does not name but the code accepts: config/config.yaml's descriptions,
+#: and the preset that explicit resolution values apply over (wetsim.resolution).
+OTHER_KEYS = {"description": (("studies", "s", "description"), "a study"),
+              "resolution.preset": (("studies", "s", "resolution"),
+                                    {"preset": "fast", "tolerance": 1e-10})}
+
+
+def _with_key(config, name):
+    path, value = {**README_KEYS, **OTHER_KEYS}[name]
+    node = config
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = copy.deepcopy(value)
+    if name.startswith("resolution"):
+        config["studies"]["s"]["models"] = ["dft"]
+    return config
+
+
+def _readme_resolution_keys():
+    """The keys the README's Resolution bullet lists as explicit values over a preset."""
+    match = re.search(r"explicit\s+values over a preset \((.*?)\), or `\{target_error", README,
+                      re.DOTALL)
+    assert match, "README: the Resolution bullet no longer lists its explicit keys"
+    return set(re.findall(r"`(\w+)`", match.group(1)))
+
+
+def test_the_list_of_readme_keys_is_the_readmes():
+    """Every key below is documented in the README, and every explicit resolution key the
+    README lists is below (a key added to the README must be added here, and to the schema)."""
+    for name in README_KEYS:
+        key = re.split(r"[.=]", name)[-1]
+        assert re.search(rf"`\{{?{key}\b", README), name
+    readme = _readme_resolution_keys()
+    assert readme >= {"spacing_at_line", "growth_ratio", "core", "extent", "solid_growth_ratio",
+                      "dft_extent", "tolerance", "max_iterations"}
+    assert readme <= {name.split(".")[1] for name in README_KEYS if name.startswith("resolution.")}
+
+
+@pytest.mark.parametrize("name", [*README_KEYS, *OTHER_KEYS])
+def test_every_readme_key_is_accepted_by_the_schema_and_the_code(name):
+    config = _with_key(copy.deepcopy(BASE), name)
+    schema_check(config)
+    studies = code_check(config)
+    if name.startswith("resolution.") and name != "resolution.target_error":
+        # the value reaches the case (over the default preset, or the one named)
+        (case,) = studies["s"].values()
+        spec = dict({**README_KEYS, **OTHER_KEYS}[name][1])
+        preset = PRESETS[spec.pop("preset", "default")]
+        assert case.resolution == replace(preset, **spec)
+        assert all(getattr(case.resolution, key) == value for key, value in spec.items())
+
+
+def test_a_config_with_every_readme_key_at_once_is_valid():
+    config = copy.deepcopy(BASE)
+    config["studies"]["s"] = {"description": "rigid", "models": ["analytic", "dft"],
+                              "theta_Y": {"linspace": [0.5, 1.0, 2]}, "gamma_SV": [1.0, 1.2],
+                              "measure_distance": 2.0, "time_limit": 300,
+                              "resolution": {"preset": "fast", "spacing_at_line": 0.1,
+                                             "growth_ratio": 1.06, "core": 2.0, "extent": 1000.0,
+                                             "solid_growth_ratio": 1.24, "dft_extent": 3.0,
+                                             "tolerance": 1e-9, "max_iterations": 40},
+                              "substrate": {"kind": "rigid", "theta_S": [2.5, math.pi]}}
+    config["studies"]["e"] = {"models": "dft", "theta_Y": 0.96, "gamma_SV": {"logspace": [0, 0.5, 2]},
+                              "resolution": {"target_error": 1e-3},
+                              "substrate": {"kind": "elastic", "softness": [0.1, 1.0],
+                                            "h_over_a": [100, math.inf],
+                                            "transmission": "vectorial",
+                                            "horizontal_displacement": True}}
+    for name in ("time_limit", "closure_k", "scene", "convergence", "figures", "tables"):
+        config[name] = copy.deepcopy(README_KEYS[name][1])
+    schema_check(config)
+    studies = code_check(config)
+    assert len(studies["s"]) == 2 * 2 * 2 * 2 and len(studies["e"]) == 2 * 2 * 2

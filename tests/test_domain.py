@@ -100,17 +100,21 @@ def _wedge_brute_force(alpha, r, b=0.3):
 # ---------------------------------------------------------------- container
 
 
-def test_boundary_validation():
-    with pytest.raises(ValueError):
-        dm.Boundary(np.zeros((0, 2)), [1.0, 0.0], [-1.0, 0.0])
-    with pytest.raises(ValueError):
-        dm.Boundary(np.zeros((3,)), [1.0, 0.0], [-1.0, 0.0])
-    with pytest.raises(ValueError):
-        dm.Boundary([[0.0, 0.0]], [1.0, 0.1], [-1.0, 0.0])
-    with pytest.raises(ValueError):
-        dm.Boundary([[0.0, 0.0], [0.0, 0.0]], [1.0, 0.0], [-1.0, 0.0])
-    with pytest.raises(ValueError):
-        dm.Boundary([[0.0, 0.0], [0.0, 1.0]], [1.0, 0.0], [1.0, 0.0])
+@pytest.mark.parametrize("vertices, dir_in, dir_out, message", [
+    (np.zeros((0, 2)), [1.0, 0.0], [-1.0, 0.0], r"vertices must have shape \(N >= 1, 2\), got \(0, 2\)"),
+    (np.zeros((3,)), [1.0, 0.0], [-1.0, 0.0], r"vertices must have shape \(N >= 1, 2\), got \(3,\)"),
+    ([[0.0, math.nan]], [1.0, 0.0], [-1.0, 0.0], "vertices must be finite"),
+    ([[0.0, 0.0]], [1.0, 0.1], [-1.0, 0.0], r"dir_in must be a unit vector of shape \(2,\)"),
+    ([[0.0, 0.0]], [1.0, 0.0], [0.0, 0.0, 1.0], r"dir_out must be a unit vector of shape \(2,\)"),
+    ([[0.0, 0.0], [0.0, 0.0]], [1.0, 0.0], [-1.0, 0.0], "consecutive vertices must be distinct"),
+    ([[0.0, 0.0], [0.0, 1.0]], [1.0, 0.0], [1.0, 0.0], "dir_in == dir_out: the arc at infinity"),
+])
+def test_boundary_validation(vertices, dir_in, dir_out, message):
+    with pytest.raises(ValueError, match=message):
+        dm.Boundary(vertices, dir_in, dir_out)
+
+
+def test_complement_keeps_the_vertices():
     b = curved_domain().complement()
     assert b.vertices.flags.c_contiguous and b.n_vertices == 12
 

@@ -2,12 +2,13 @@
 and the influence matrix, against truths derived independently (boundary-value
 problem, Flamant, incompressibility, reciprocity, parity, scipy quadrature)."""
 
+import cmath
 import math
 import warnings
 
 import numpy as np
 import pytest
-from scipy import integrate, special
+from scipy import integrate, optimize, special
 
 from wetsim import elastic as el
 
@@ -236,8 +237,12 @@ def test_layer_green_against_fourier_quadrature(h):
 
 
 def test_layer_green_decays_with_the_first_zero_of_D():
-    """Far field ~ exp(-y0 |x|/h), cos(y0) = y0 (D(i y0) = 2 (cos^2 y0 - y0^2) = 0)."""
-    y0 = 0.7390851332151607
+    """Far field ~ exp(-y0 |x|/h), cos(y0) = y0 (D(i y0) = 2 (cos^2 y0 - y0^2) = 0).
+
+    docs/theory.md (E1): D = cosh 2q + 2 q^2 + 1 vanishes first at q = +-i y0 off the real
+    axis; y0 is the root of cos y = y, found here by Brent's method."""
+    y0 = optimize.brentq(lambda y: math.cos(y) - y, 0.0, 1.0, xtol=1e-15)
+    assert abs(cmath.cosh(2j * y0) + 2 * (1j * y0) ** 2 + 1) < 1e-14
     h = 10.0
     x = np.array([200.0, 200.0 + h])
     g = el.layer_green(x, h)
@@ -503,6 +508,8 @@ def test_softness_gauge_and_targets():
     # the closed-form half-space functions
     g = el.half_space_green(np.array([-2.0, 3.0]), ref_length=3.0)
     assert np.allclose(g.zz, [-FLAMANT * math.log(2 / 3), 0.0]) and np.all(g.xz == 0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="x_nodes must be a strictly increasing 1-D array"):
         el.influence_matrix(x[::-1], 10.0)
+    with pytest.raises(ValueError, match="ref_length must be positive"):
+        el.influence_matrix(x, el.HALF_SPACE, ref_length=0.0)
     assert m1.shape == (2 * n, 2 * n)

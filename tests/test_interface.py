@@ -36,12 +36,37 @@ def test_young_converges_at_second_order(theta_Y):
     assert all(1.6 < order < 2.4 for order in orders), orders
 
 
-def test_microscopic_angle_differs_from_young():
-    """docs/theory.md section 2.4: about 0.50 rad at the line for theta_Y = 0.96.
+@pytest.mark.parametrize("theta_Y, theta_S", [(0.5, FLAT), (2.0, FLAT), (0.96, 2.5), (0.5, 2.0)])
+def test_exchanging_liquid_and_vapour_maps_theta_Y_to_pi_minus_theta_Y(theta_Y, theta_S):
+    """With I_V = 16/3 - I_L - I_S (D3, the whole plane), the residual (D10) of the vapour
+    domain is I_V + (1 - beta) I_S - 8/3 = -(I_L + beta I_S - 8/3), and 1 - beta(theta_Y) =
+    beta(pi - theta_Y) (D11).  So the interface that solves theta_Y, mirrored in x, solves
+    pi - theta_Y with liquid and vapour exchanged: the liquid angles, far and at the line,
+    add up to 2 pi - theta_S (the angle the solid leaves free), at any resolution."""
+    coarse = PRESETS["default"].refined(0.5)          # an exact symmetry: any resolution
+    _, solution, theta_L = solve(theta_Y, theta_S, coarse)
+    _, exchanged, theta_L_exchanged = solve(math.pi - theta_Y, theta_S, coarse)
+    assert solution.converged and exchanged.converged
+    assert theta_L + theta_L_exchanged == pytest.approx(2 * math.pi - theta_S, abs=1e-10)
+    assert solution.theta_micro + exchanged.theta_micro == pytest.approx(2 * math.pi - theta_S,
+                                                                         abs=1e-10)
+    mirrored = exchanged.lv * [-1.0, 1.0]
+    distance = np.hypot(*solution.lv.T)
+    assert np.all(np.hypot(*(mirrored - solution.lv).T) < 1e-10 * (1.0 + distance))
 
-    The interface curves within a few a of the line."""
-    _, solution, _ = solve(0.96)
-    assert solution.theta_micro == pytest.approx(0.50, abs=0.01)
+
+def test_microscopic_angle_differs_from_young_beyond_the_discretisation_error():
+    """docs/theory.md section 2.4: the interface curves within a few a of the line, so the
+    angle at the line is not Young's (the docs quote about 0.50 rad for theta_Y = 0.96, a
+    measurement).  Checked as a property: theta_micro converges under refinement (each
+    halving of the spacing at least halves its change), and its distance to theta_Y is
+    many times that change."""
+    micro = [solve(0.96, resolution=PRESETS["default"].refined(factor))[1].theta_micro
+             for factor in (0.5, 1, 2)]
+    changes = np.abs(np.diff(micro))
+    assert changes[1] < 0.6 * changes[0]
+    assert abs(micro[-1] - 0.96) > 50 * changes[1]
+    assert 0.0 < micro[-1] < 0.96       # a wetting liquid meets the solid at a smaller angle
 
 
 @pytest.mark.parametrize("theta_Y, theta_S, theta_L", [(0.96, 2.5, 1.2745), (2.0, 2.5, 2.329),

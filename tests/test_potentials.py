@@ -67,6 +67,10 @@ def test_P_is_the_first_moment_of_f(rho):
 def test_Q_is_the_tail():
     rho = np.array([0.0, 1e-8, 0.3, 0.9, 1.0, 1.5, 3.0])
     assert np.allclose(pt.Q(rho) + pt.P(rho), pt.P_INF, rtol=0, atol=1e-15)
+    # Q(rho) = int_rho^inf s f(s) ds by quadrature of the kernel (D1), not (D4)'s closed form
+    for value in rho:
+        tail = _radial(lambda s: s * pt.f_scalar(s), value, np.inf)
+        assert pt.Q(value) == pytest.approx(tail, rel=1e-12)
     outside = rho[rho >= 1.0]
     assert np.allclose(pt.Q(outside), 0.5 / outside**3, rtol=1e-15, atol=0)
     assert pt.Q(0.0) == pytest.approx(pt.P_INF, rel=1e-15)

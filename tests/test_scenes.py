@@ -2,6 +2,7 @@
 
 import copy
 import math
+import re
 from pathlib import Path
 
 import jsonschema
@@ -262,11 +263,22 @@ def test_every_shipped_scene_is_valid_and_plans(path):
     assert plan.seconds() > 0 and path.stem in plan.text()
 
 
-def test_the_schema_refuses_what_the_loader_refuses():
+@pytest.mark.parametrize("changes, path, says, loader_says", [
+    ({"solid__softness": 3.0}, ["solid"], r"is valid under each of .*'softness'.*'E'",
+     "scene t.solid: give E or softness, not both"),
+    ({"solid__E": "kPa"}, ["solid", "E"], r"'kPa' is not valid under any of the given schemas",
+     "scene t.solid.E: expected a modulus (a pressure) with its unit"),
+    ({"colour": "red"}, [], r"Additional properties are not allowed \('colour' was unexpected\)",
+     "scene t: unknown key 'colour'"),
+])
+def test_the_schema_refuses_what_the_loader_refuses(changes, path, says, loader_says):
     schema = yaml.safe_load(SCHEMA.read_text())
-    for bad in (scene(solid__softness=3.0), scene(solid__E="kPa"), scene(colour="red")):
-        with pytest.raises(jsonschema.ValidationError):
-            jsonschema.validate(bad, schema, cls=jsonschema.Draft202012Validator)
+    bad = scene(**changes)
+    with pytest.raises(jsonschema.ValidationError, match=says) as error:
+        jsonschema.validate(bad, schema, cls=jsonschema.Draft202012Validator)
+    assert list(error.value.absolute_path) == path
+    with pytest.raises(ParameterError, match=re.escape(loader_says)):
+        load_scene(bad, "t")
 
 
 def test_plan_prints_the_cases_effects_and_time(capsys):

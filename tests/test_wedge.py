@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq, fsolve
 
 from wetsim import wedge
 
@@ -40,6 +41,16 @@ def test_eq3_balances_the_supplement_forces_on_the_liquid(theta_Y, theta_S):
     assert rhs == pytest.approx(1 + c, rel=1e-12)
 
 
+@pytest.mark.parametrize("theta_Y", THETA_Y)
+def test_eq3_is_symmetric_under_exchange_of_liquid_and_vapour(theta_Y):
+    """The vapour corner, of angle 2 pi - theta_S - theta_L, is the liquid corner of Young's
+    angle pi - theta_Y (gamma_SL and gamma_SV exchange roles): eq. 3 must map one onto
+    the other, theta_L(theta_S, theta_Y) + theta_L(theta_S, pi - theta_Y) = 2 pi - theta_S."""
+    theta_S = np.linspace(0.05, math.pi, 200)
+    total = wedge.liquid_angle(theta_S, theta_Y) + wedge.liquid_angle(theta_S, math.pi - theta_Y)
+    assert np.max(np.abs(total - (2 * math.pi - theta_S))) < 1e-12
+
+
 def test_eq3_is_monotonic_in_the_solid_angle():
     theta_S = np.linspace(0.05, math.pi, 400)
     for theta_Y in THETA_Y:
@@ -69,12 +80,34 @@ def test_normal_soft_limit_is_neumann(theta_Y, gamma_SV):
 
 
 def test_neumann_of_the_symmetric_case():
-    """theta_Y = 0.96, gamma_SV = 1: gamma_SV = gamma, so theta_L = theta_S.
+    """theta_Y = 0.96, gamma_SV = 1: gamma_1 = gamma_2 = 1, gamma_12 = gamma_SL = 1 - cos theta_Y.
 
-    docs/theory.md section 1.5."""
+    Supplement eq. neumann1 gives sin theta_1 = sin theta_2, so theta_1 = theta_2 = theta,
+    and eq. neumann2 then 2 cos theta + gamma_12 = 0: cos theta = -(1 - cos theta_Y)/2
+    in closed form.  docs/theory.md section 1.5 quotes 1.785686."""
     theta_L, theta_S = wedge.neumann_angles(0.96, 1.0)
-    assert theta_L == pytest.approx(theta_S, abs=1e-12)
-    assert theta_L == pytest.approx(1.785686, abs=1e-6)
+    closed = math.acos(-(1.0 - math.cos(0.96)) / 2.0)
+    assert theta_L == pytest.approx(closed, abs=1e-13)
+    assert theta_S == pytest.approx(closed, abs=1e-13)
+    assert closed == pytest.approx(1.785686, abs=5e-7)     # the number docs/theory.md quotes
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (0.5, 1.2), (2.0, 0.8),
+                                               (1.3, 2.0), (2.6, 1.5), (0.2, 1.5)])
+def test_neumann_angles_solve_neumanns_law(theta_Y, gamma_SV):
+    """Supplement eqs. neumann1-2, gamma_1 sin theta_1 = gamma_2 sin theta_2 and
+    gamma_1 cos theta_1 + gamma_2 cos theta_2 + gamma_12 = 0 (liquid 1 = the liquid,
+    gamma_1 = 1; liquid 2 = the solid, gamma_2 = gamma_SV; gamma_12 = gamma_SL).
+
+    Squaring and adding them eliminates theta_2: the law of cosines of the tension
+    triangle, cos theta_1 = (gamma_2^2 - gamma_1^2 - gamma_12^2)/(2 gamma_1 gamma_12), and
+    likewise for theta_2 -- a closed form independent of eq. explicitneumann."""
+    g1, g2, g12 = 1.0, gamma_SV, gamma_SV - math.cos(theta_Y)
+    theta_1 = math.acos((g2 * g2 - g1 * g1 - g12 * g12) / (2 * g1 * g12))
+    theta_2 = math.acos((g1 * g1 - g2 * g2 - g12 * g12) / (2 * g2 * g12))
+    assert g1 * math.sin(theta_1) - g2 * math.sin(theta_2) == pytest.approx(0.0, abs=1e-13)
+    assert g1 * math.cos(theta_1) + g2 * math.cos(theta_2) + g12 == pytest.approx(0.0, abs=1e-13)
+    assert wedge.neumann_angles(theta_Y, gamma_SV) == pytest.approx((theta_1, theta_2), abs=1e-12)
 
 
 def test_neumann_refuses_a_missing_triangle():
@@ -90,10 +123,97 @@ def test_vectorial_soft_limit_has_no_vertical_force(theta_Y, gamma_SV):
     assert soft.theta_S > wedge.solve(theta_Y, gamma_SV, SOFT, "normal").theta_S
 
 
-def test_vectorial_soft_limit_value():
-    soft = wedge.solve(0.96, 1.0, SOFT, "vectorial")
-    assert soft.theta_S == pytest.approx(2.577764, abs=2e-6)
-    assert soft.theta_L == pytest.approx(1.269292, abs=2e-6)
+def _supplement_liquid_angle(theta_S, theta_Y):
+    """theta_L from the supplement's implicit balance of the liquid corner,
+    1 + cos theta_Y = (1 + cos theta_L)(1 + tan(theta_L/2)/tan(theta_S/2)),
+    by Brent's method on (0, pi) (not eq. 3).  The right side is
+    1 + cos L + sin L / tan(theta_S/2): 2 at L = 0, rising, then falling to 0 at pi,
+    so the root in (0, pi) is unique."""
+    c = math.cos(theta_Y)
+
+    def balance(L):
+        return (1 + math.cos(L)) * (1 + math.tan(L / 2) / math.tan(theta_S / 2)) - (1 + c)
+
+    return brentq(balance, 1e-12, math.pi - 1e-9, xtol=1e-15, rtol=1e-15)
+
+
+def _supplement_forces(theta_L, theta_S, theta_Y):
+    """(f_t, f_n) of the liquid on the solid corner, supplement eqs. fLSt and fLSn
+    (the expanded forms, not the compact eqs. 5-6 the package evaluates)."""
+    c = math.cos(theta_Y)
+    g = (1 + math.cos(theta_L + theta_S)) / math.sin(theta_L + theta_S)
+    f_t = (1 + c) / 2 * (1 - math.cos(theta_S) + math.sin(theta_S) * g)
+    f_n = ((1 + c) / 2 * (math.sin(theta_S) + math.cos(theta_S) * g)
+           + (1 - c) / 2 * (1 + math.cos(theta_L)) / math.sin(theta_L))
+    return f_t, f_n
+
+
+def _vectorial_f_z(theta_L, theta_S, theta_Y, gamma_SV):
+    """Paper eq. 8 with the symmetric ridge theta_SL = theta_SV = (pi - theta_S)/2
+    (eq. 4, docs/theory.md (W7)), the forces from the supplement."""
+    f_t, f_n = _supplement_forces(theta_L, theta_S, theta_Y)
+    tilt = (math.pi - theta_S) / 2
+    return f_n * math.cos(tilt) + (-f_t - gamma_SV) * math.sin(tilt) - gamma_SV * math.sin(tilt)
+
+
+def _independent_vectorial_soft_limit(theta_Y, gamma_SV):
+    """The soft limit of eq. 4, tan((pi - theta_S)/2) = k s f_z, closed by eq. 8.
+
+    f_z(pi) = sin theta_Y > 0, and as s grows from 0 the root moves continuously
+    from theta_S = pi: as s -> inf it reaches the first zero of f_z below pi.  That
+    zero is bracketed on a grid of theta_S walked down from pi, then the two
+    equations (the liquid's balance and f_z = 0) are solved together for
+    (theta_L, theta_S) by fsolve from the bracket."""
+    grid = np.linspace(math.pi, 0.05, 600)[1:]
+    f_z = [_vectorial_f_z(_supplement_liquid_angle(t, theta_Y), t, theta_Y, gamma_SV)
+           for t in grid]
+    first = next(i for i, value in enumerate(f_z) if value <= 0.0)
+    guess_S = 0.5 * (grid[first - 1] + grid[first])
+    c = math.cos(theta_Y)
+
+    def equations(unknowns):
+        L, S = unknowns
+        return [(1 + math.cos(L)) * (1 + math.tan(L / 2) / math.tan(S / 2)) - (1 + c),
+                _vectorial_f_z(L, S, theta_Y, gamma_SV)]
+
+    guess = [_supplement_liquid_angle(guess_S, theta_Y), guess_S]
+    root, info, ier, message = fsolve(equations, guess, xtol=1e-14, full_output=True)
+    assert ier == 1, message
+    assert grid[first] <= root[1] <= grid[first - 1]        # the bracketed root
+    return root
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (2.0, 0.8), (0.5, 1.2)])
+def test_vectorial_soft_limit_is_the_root_of_eq8_found_independently(theta_Y, gamma_SV):
+    """The package's soft limit against the first zero of eq. 8 below theta_S = pi,
+    written out here from the supplement (implicit liquid balance, fLSt, fLSn)."""
+    theta_L, theta_S = _independent_vectorial_soft_limit(theta_Y, gamma_SV)
+    soft = wedge.solve(theta_Y, gamma_SV, SOFT, "vectorial")
+    assert soft.theta_S == pytest.approx(theta_S, abs=1e-10)
+    assert soft.theta_L == pytest.approx(theta_L, abs=1e-10)
+    # and a large finite softness approaches it from the rigid side (eq. 4)
+    near = wedge.solve(theta_Y, gamma_SV, 1e8, "vectorial")
+    assert theta_S < near.theta_S < theta_S + 1e-6
+
+
+def test_vectorial_soft_limit_quoted_in_the_theory():
+    """docs/theory.md section 1.5 quotes theta_S = 2.577764, theta_L = 1.269292 for
+    theta_Y = 0.96, gamma_SV = 1: checked against the independent root, not the package."""
+    theta_L, theta_S = _independent_vectorial_soft_limit(0.96, 1.0)
+    assert theta_S == pytest.approx(2.577764, abs=5e-7)
+    assert theta_L == pytest.approx(1.269292, abs=5e-7)
+
+
+@pytest.mark.parametrize("theta_Y", THETA_Y)
+@pytest.mark.parametrize("theta_S", [0.4, 1.2, 2.0, 2.7, 3.1])
+def test_compact_forces_are_the_supplements(theta_Y, theta_S):
+    """Eqs. 5-6 (what the package evaluates) against supplement eqs. fLSt and fLSn,
+    at the liquid angle of the supplement's implicit balance (docs/theory.md 1.2)."""
+    theta_L = _supplement_liquid_angle(theta_S, theta_Y)
+    assert float(wedge.liquid_angle(theta_S, theta_Y)) == pytest.approx(theta_L, abs=1e-12)
+    f_t, f_n = wedge.liquid_on_solid_force(theta_L, theta_S, theta_Y)
+    expected = _supplement_forces(theta_L, theta_S, theta_Y)
+    assert (float(f_t), float(f_n)) == pytest.approx(expected, rel=1e-12, abs=1e-12)
 
 
 @pytest.mark.parametrize("transmission", wedge.TRANSMISSIONS)

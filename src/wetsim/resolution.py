@@ -200,5 +200,8 @@ def resolution_from(spec, where="resolution", kind="rigid"):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or (
                 isinstance(value, float) and math.isnan(value)):
             raise ParameterError(f"{where}.{key}: expected a number, got {value!r}")
+    if values["max_iterations"] != int(values["max_iterations"]):
+        raise ParameterError(f"{where}.max_iterations = {values['max_iterations']!r}: "
+                             f"expected an integer >= 1")
     values["max_iterations"] = int(values["max_iterations"])
     return Resolution(**values)

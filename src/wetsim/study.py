@@ -25,6 +25,7 @@ import numpy as np
 
 from wetsim.resolution import PRESETS, Resolution
 from wetsim.scene import Case, ParameterError, case_from_mapping
+from wetsim.validation import check_number
 
 STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance",
               "resolution", "time_limit"}
@@ -128,14 +129,23 @@ def expand_config(config):
     return studies, rungs
 
 
+def _time_limit(value, where):
+    """A time limit: whole seconds, at least 1."""
+    seconds = check_number("time_limit", value, where)
+    if seconds != int(seconds):
+        raise ParameterError(f"{where} = {value!r}: expected whole seconds")
+    return int(seconds)
+
+
 def time_limits(config, studies, rungs):
     """``{case_id: seconds}``: the largest time limit of the studies that hold each case
     (``studies``, ``rungs``: :func:`expand_config` of ``config``; the rungs take
     the config's time limit)."""
-    default = int(config.get("time_limit", DEFAULT_TIME_LIMIT))
+    default = _time_limit(config.get("time_limit", DEFAULT_TIME_LIMIT), "time_limit")
     limits = {}
     for name, cases in studies.items():
-        limit = int(config["studies"].get(name, {}).get("time_limit", default))
+        limit = _time_limit(config["studies"].get(name, {}).get("time_limit", default),
+                            f"studies.{name}.time_limit")
         for case_id in cases:
             limits[case_id] = max(limit, limits.get(case_id, 0))
     for rung in rungs:

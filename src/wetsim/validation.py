@@ -45,6 +45,7 @@ RANGES = {
     "theta_S": Range(0.0, math.pi, True, False, "opening angle of the rigid solid wedge, rad"),
     "measure_distance": Range(0.0, math.inf, True, True, "chord arclength for the angles, units of a"),
     "closure_k": Range(0.0, math.inf, True, True, "prefactor k of the closure eq. 4"),
+    "time_limit": Range(1.0, math.inf, False, True, "wall time allowed per case, whole s"),
 }
 
 

@@ -1,26 +1,34 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  wetsim study configuration. Structure, types and single-value ranges are
-  checked here; cross-field rules (gamma_SL = gamma_SV - cos theta_Y > 0) and
-  generated grids are checked by wetsim.study when the cases are expanded.
+  wetsim study configuration. Structure, types, and the ranges of single-valued
+  keys (resolution values, time_limit, measure_distance, closure_k) are checked
+  here, with the ranges that wetsim.resolution and wetsim.validation enforce;
+  every value of a swept key (a list or a generated grid), and cross-field
+  rules (gamma_SL = gamma_SV - cos theta_Y > 0, core < extent, the dft's
+  softness range) are checked by wetsim.study when the cases are expanded.
+  Alternatives are written with if/then rather than oneOf, so that an error
+  names the offending key or value.
 type: object
 additionalProperties: false
 required: [studies, figures, tables]
 $defs:
   number_or_grid:
-    description: "a number, a list of numbers, or {linspace|logspace: [start, stop, num]}"
-    oneOf:
-      - type: number
-      - type: array
-        minItems: 1
-        items: {type: number}
-      - type: object
-        additionalProperties: false
-        minProperties: 1
-        maxProperties: 1
-        properties:
-          linspace: {$ref: "#/$defs/triple"}
-          logspace: {$ref: "#/$defs/triple"}
+    description: >
+      a number, a list of numbers, or {linspace|logspace: [start, stop, num]}
+      (array keywords apply to a list only, object keywords to a grid only)
+    type: [number, array, object]
+    minItems: 1
+    items: {type: number}
+    additionalProperties: false
+    minProperties: 1
+    maxProperties: 1
+    properties:
+      linspace: {$ref: "#/$defs/triple"}
+      logspace: {$ref: "#/$defs/triple"}
+  choice_or_list:
+    description: one name, or a non-empty list of names (the values of the choice are given by the user of this definition)
+    type: [string, array]
+    minItems: 1
   ladder:
     type: array
     minItems: 2
@@ -41,26 +49,28 @@ $defs:
       dft: a preset (fast, default, accurate; coarse and fine are the old names
       of fast and accurate), {target_error: rad} (the cheapest setting measured
       by the accuracy-cost study that meets it), or explicit values over a preset
-    oneOf:
-      - {$ref: "#/$defs/preset"}
-      - type: object
+      (ranges of wetsim.resolution.Resolution; core < extent is checked there)
+    type: [string, object]
+    if: {type: string}
+    then: {$ref: "#/$defs/preset"}
+    else:
+      if: {required: [target_error]}
+      then:
         additionalProperties: false
-        required: [target_error]
         properties:
           target_error: {type: number, exclusiveMinimum: 0}
-      - type: object
+      else:
         additionalProperties: false
-        not: {required: [target_error]}
         properties:
           preset: {$ref: "#/$defs/preset"}
-          spacing_at_line: {type: number}
-          growth_ratio: {type: number}
-          solid_growth_ratio: {type: number}
-          dft_extent: {type: number}
-          core: {type: number}
-          extent: {type: number}
-          tolerance: {type: number}
-          max_iterations: {type: integer}
+          spacing_at_line: {type: number, exclusiveMinimum: 0, maximum: 1}
+          growth_ratio: {type: number, minimum: 1, maximum: 4}
+          solid_growth_ratio: {type: number, minimum: 1, maximum: 4}
+          dft_extent: {type: number, minimum: 1, maximum: 100}
+          core: {type: number, minimum: 0, exclusiveMaximum: 1.0e+8}
+          extent: {type: number, minimum: 10, maximum: 1.0e+8}
+          tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.0e-3}
+          max_iterations: {type: integer, minimum: 1}
   study_list:
     type: array
     minItems: 1
@@ -72,9 +82,10 @@ $defs:
     properties:
       description: {type: string}
       models:
-        type: array
-        minItems: 1
+        $ref: "#/$defs/choice_or_list"
         items: {enum: [analytic, dft]}
+        if: {type: string}
+        then: {enum: [analytic, dft]}
         default: [analytic]
       theta_Y: {$ref: "#/$defs/number_or_grid", description: "Young's angle, rad, in (0, pi)"}
       gamma_SV: {$ref: "#/$defs/number_or_grid", description: "solid-vapour tension / gamma, > 0"}
@@ -88,24 +99,31 @@ $defs:
       substrate:
         type: object
         required: [kind]
-        oneOf:
-          - additionalProperties: false
-            properties:
-              kind: {const: rigid}
-              theta_S: {$ref: "#/$defs/number_or_grid", description: "rigid wedge angle, rad, in (0, pi]"}
-          - additionalProperties: false
-            required: [kind, softness]
-            properties:
-              kind: {const: elastic}
-              softness: {$ref: "#/$defs/number_or_grid", description: "gamma/(E a), in [0, inf]"}
-              h_over_a: {$ref: "#/$defs/number_or_grid", description: "layer thickness / a, in (1, inf]"}
-              transmission:
-                type: array
-                minItems: 1
-                items: {enum: [normal, vectorial]}
-              horizontal_displacement:
-                type: boolean
-                description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model)"
+        properties:
+          kind: {enum: [rigid, elastic]}
+        allOf:
+          - if: {properties: {kind: {const: rigid}}}
+            then:
+              additionalProperties: false
+              properties:
+                kind: {const: rigid}
+                theta_S: {$ref: "#/$defs/number_or_grid", description: "rigid wedge angle, rad, in (0, pi]"}
+          - if: {properties: {kind: {const: elastic}}}
+            then:
+              additionalProperties: false
+              required: [kind, softness]
+              properties:
+                kind: {const: elastic}
+                softness: {$ref: "#/$defs/number_or_grid", description: "gamma/(E a), in [0, inf]"}
+                h_over_a: {$ref: "#/$defs/number_or_grid", description: "layer thickness / a, in (1, inf]"}
+                transmission:
+                  $ref: "#/$defs/choice_or_list"
+                  items: {enum: [normal, vectorial]}
+                  if: {type: string}
+                  then: {enum: [normal, vectorial]}
+                horizontal_displacement:
+                  type: boolean
+                  description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model)"
 properties:
   scene:
     type: string
