@@ -6,6 +6,7 @@ depends on it, and that a bad config stops the run naming the key.
 """
 
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -55,14 +56,14 @@ TINY = {
 }
 
 
-def snakemake(workdir, *args):
+def snakemake(workdir, *args, env=None):
     return subprocess.run([*SNAKEMAKE, "--cores", "2", *args], cwd=workdir,
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, env=env)
 
 
-def planned_jobs(workdir):
+def planned_jobs(workdir, env=None):
     """Rule -> number of jobs a dry run plans ({} when it has nothing to do)."""
-    proc = snakemake(workdir, "--dry-run", "--quiet", "rules")
+    proc = snakemake(workdir, "--dry-run", "--quiet", "rules", env=env)
     text = proc.stdout + proc.stderr
     assert proc.returncode == 0, text[-3000:]
     if "Nothing to be done" in text:
@@ -157,7 +158,10 @@ def test_figures_and_table_are_written(workdir):
     assert ("normal", "Young") in limits and ("normal", "Neumann") in limits
     assert ("vectorial", "Young") in limits
     neumann = next(r for r in rows if r["limit"] == "Neumann")
-    assert float(neumann["theta_L_limit"]) == pytest.approx(1.785686, abs=1e-6)
+    # Neumann's triangle of gamma_SV = 1 (paper supplement, eqs. neumann1-2 with equal
+    # solid tensions): cos theta_L = -(1 - cos theta_Y) / 2
+    assert float(neumann["theta_L_limit"]) == pytest.approx(math.acos(-(1 - math.cos(0.96)) / 2),
+                                                            abs=1e-6)
     assert abs(float(neumann["delta_theta_L"])) < 1e-2
     assert (workdir / "results" / "tables" / "limits.md").read_text().startswith("| model")
     fig2 = (workdir / "results" / "tables" / "fig2_dft_vs_eq3.csv").read_text().splitlines()
@@ -214,6 +218,21 @@ def test_a_case_out_of_time_is_a_file_and_a_row_not_a_stopped_study(workdir):
 
 def test_second_run_does_nothing(workdir):
     assert planned_jobs(workdir) == {}
+
+
+def test_a_change_of_solver_code_reruns_only_the_cases_of_that_solver(workdir, tmp_path):
+    """With elastic.py changed (a copy of the package first on the path), only coupled cases."""
+    shutil.copytree(ROOT / "src" / "wetsim", tmp_path / "wetsim",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    with open(tmp_path / "wetsim" / "elastic.py", "a") as handle:
+        handle.write("\n# a change of the elastic layer's code\n")
+    jobs = planned_jobs(workdir, env={**os.environ, "PYTHONPATH": str(tmp_path)})
+    cases = [io.open_case(path) for path in (workdir / "results" / "cases").glob("*.nc")]
+    coupled = [case.attrs["case_id"] for case in cases
+               if case.transmission.values[0] != "none" and case.model.values[0] == "dft"]
+    assert len(coupled) == 3 and jobs.get("solve_case") == 3
+    assert jobs.get("study_dataset") == 2          # fig4_dft and hard, not fig2 nor fig4
+    assert "numba_cache" not in jobs
 
 
 def test_new_grid_value_reruns_only_what_depends_on_it(workdir):

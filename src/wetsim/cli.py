@@ -1,7 +1,7 @@
 """Command line: ``wetsim angles`` (analytic model), ``solve`` (a case file), ``plan`` (scenes).
 
     wetsim angles --theta-y 0.96 --gamma-sv 1.0 --softness 1.0 --transmission normal [--k K] [--json]
-    wetsim solve CASE.yaml -o CASE.nc
+    wetsim solve CASE.yaml -o CASE.nc     (a coupled case reports every continuation step)
     wetsim plan SCENE.yaml [SCENE.yaml ...]
 
 Out-of-range input exits with status 2 and a message naming the parameter
@@ -59,6 +59,41 @@ def _parser():
     return parser
 
 
+class StepPrinter:
+    """Reports the continuation steps of a coupled solve on ``stream``.
+
+    In a terminal, a bar redrawn in place per continuation (the solve, then
+    the error-estimate solves); otherwise one line per step, e.g.
+    ``solve: step 3: softness 0.25 of 10, 4 Newton iterations, residual
+    3.1e-11, 2.0 s`` (what a pipeline job writes to its log).
+    """
+
+    BAR = 24
+
+    def __init__(self, stream):
+        self.stream = stream
+        self.terminal = stream.isatty()
+        self.label = None
+
+    def __call__(self, label, step):
+        if not self.terminal:
+            print(f"{label}: {step.line()}", file=self.stream, flush=True)
+            return
+        if self.label not in (None, label):
+            self.stream.write("\n")
+        self.label = label
+        filled = round(self.BAR * step.fraction)
+        self.stream.write(f"\r{label}: [{'#' * filled}{'.' * (self.BAR - filled)}] "
+                          f"{step.line()}\033[K")
+        self.stream.flush()
+
+    def close(self):
+        """End the bar's line (in a terminal)."""
+        if self.terminal and self.label is not None:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
 def _angles(args):
     for name, flag in (("theta_Y", "--theta-y"), ("gamma_SV", "--gamma-sv"),
                        ("softness", "--softness"), ("closure_k", "--k")):
@@ -90,7 +125,9 @@ def _solve(args):
     except (OSError, yaml.YAMLError) as error:
         raise ParameterError(f"cannot read case file {args.case}: {error}") from None
     case = case_from_mapping(mapping if mapping is not None else {}, where=args.case)
-    result = solver.solve_case(case)
+    printer = StepPrinter(sys.stderr)
+    result = solver.solve_case(case, progress=printer)
+    printer.close()
     io.write_case(result, args.output)
     status = "converged" if result.converged else "NOT CONVERGED"
     print(f"{case.case_id()}: {status}, residual {result.residual:.3g}, "

@@ -26,6 +26,7 @@ jump over it, so ``folds`` is a lower bound.
 
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -48,6 +49,33 @@ ANGLE_STEP_LIMIT = 0.3
 #: A natural step lands on the target log-softness to this precision.
 TARGET_TOLERANCE = 1e-12
 LN10 = math.log(10.0)
+
+
+@dataclass(frozen=True)
+class ContinuationStep:
+    """What one step of the continuation did (the argument of a ``progress`` callback)."""
+
+    step: int               # 1 for the first state
+    softness: float         # reached by this step (tried, if it failed)
+    target: float           # the target softness
+    iterations: int         # Newton iterations of the step
+    residual: float         # final residual of the step
+    accepted: bool          # the step converged and extends the branch
+    elapsed: float          # s since the continuation started
+
+    @property
+    def fraction(self):
+        """How far the branch is from the start to the target, in log-softness (0 to 1)."""
+        start = min(math.log10(CONTINUATION_START), math.log10(self.target))
+        span = math.log10(self.target) - start
+        return 1.0 if span <= 0 else min(1.0, max(0.0, (math.log10(self.softness) - start) / span))
+
+    def line(self):
+        """One line of text, e.g. ``step 4: softness 0.2512 of 10, 3 Newton iterations, ...``."""
+        verdict = "" if self.accepted else ", failed: step halved"
+        return (f"step {self.step}: softness {self.softness:.4g} of {self.target:g}, "
+                f"{self.iterations} Newton iterations, residual {self.residual:.2e}, "
+                f"{self.elapsed:.1f} s{verdict}")
 
 
 def softness_derivative(problem, z):
@@ -102,7 +130,8 @@ def metric(problem, y):
     return weights
 
 
-def solve_with_continuation(problem, target_softness, z_start=None, deadline=None):
+def solve_with_continuation(problem, target_softness, z_start=None, deadline=None,
+                            progress=None):
     """Solve at ``target_softness`` by continuation in log-softness from the rigid state.
 
     Steps double after easy solves (at most ``CONTINUATION_STEP``) and halve
@@ -113,7 +142,8 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     Otherwise ``stop`` says why: the first state's Newton stop,
     ``time_limit`` (past ``deadline``, a ``time.perf_counter()`` value), or
     ``continuation_stalled`` (the step fell below ``CONTINUATION_MIN_STEP``
-    or ``MAX_STEPS`` were taken).
+    or ``MAX_STEPS`` were taken).  ``progress``, if given, is called with a
+    :class:`ContinuationStep` after every step.
     """
     start = time.perf_counter()
     log_target = math.log10(target_softness)
@@ -126,6 +156,14 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     branch = [y] if solution.converged else []   # the last two converged states (z, lambda)
     steps, folds, ds = 1, 0, CONTINUATION_STEP
     stop = solution.stop
+
+    def report(y):
+        if progress is not None:
+            progress(ContinuationStep(steps, 10.0 ** y[-1], target_softness,
+                                      solution.iterations, solution.residual,
+                                      solution.converged, time.perf_counter() - start))
+
+    report(y)
 
     def reached(y):
         return y[-1] >= log_target - TARGET_TOLERANCE
@@ -153,6 +191,7 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
         else:
             solution, new = corrector(problem, last + ds * tangent, last, weights * tangent, ds,
                                       deadline)
+        report(new)
         if not solution.converged:
             ds *= 0.5
             continue

@@ -19,13 +19,18 @@ Contract of a case file (later solvers extend it, never break it):
 * global attributes: ``Conventions``, ``source`` (with the wetsim version),
   ``history``, ``case`` (the case's identity as JSON), ``resolution``,
   ``status``, ``reason`` (empty when converged), ``warning`` (e.g. outside
-  linear elasticity; empty if none), the numba environment;
+  linear elasticity; empty if none), the numba environment, and the
+  provenance (:mod:`wetsim.provenance`): ``wetsim_version``, ``git_commit``,
+  ``git_dirty``, the libraries' versions, ``case_hash`` (of the identity),
+  ``solver`` and ``code_hash`` (of that solver's source);
 * every variable has ``units`` and ``long_name``;
 * files are written to a temporary name and renamed, so a killed job never
   leaves a file that looks complete.
 
 A study dataset is the explicit ``xarray.combine_by_coords`` of its case
-files: dimensions are the swept parameters and the model.
+files: dimensions are the swept parameters and the model; its provenance
+is that of the run that combined them, and ``case_git_commits`` lists the
+commits (``+dirty`` for a dirty tree) its cases were solved at.
 """
 
 import json
@@ -39,6 +44,7 @@ import xarray as xr
 
 import wetsim
 from wetsim._jit import numba_environment
+from wetsim.provenance import case_hash, code_hash, provenance
 from wetsim.status import STATUSES
 
 CONVENTIONS = "CF-1.11"
@@ -146,6 +152,10 @@ def case_dataset(result):
         "reason": result.reason,
         "warning": result.warning,
         **numba_environment(),
+        **provenance(),
+        "case_hash": case_hash(case.identity()),
+        "solver": case.solver,
+        "code_hash": code_hash(case.solver),
     }
     return ds
 
@@ -206,7 +216,8 @@ def combine_cases(paths, study):
     Raises ValueError if the cases do not tile the grid, so that no value of
     the dataset is a silent fill: each entry is a solved case.
     """
-    parts = [scalar_part(open_case(p)) for p in sorted(paths)]
+    cases = [open_case(p) for p in sorted(paths)]
+    parts = [scalar_part(case) for case in cases]
     ds = xr.combine_by_coords(parts, compat="no_conflicts", join="outer",
                               combine_attrs="drop_conflicts", data_vars="all", coords="different")
     kinds = [_kind(p) for p in parts]
@@ -229,10 +240,15 @@ def combine_cases(paths, study):
     if expected != len(parts):
         raise ValueError(f"study {study!r}: {len(parts)} cases do not fill the "
                          f"{dict(ds.sizes)} grid; every combination must be a case")
+    commits = sorted({case.attrs.get("git_commit", "unknown")
+                      + ("+dirty" if case.attrs.get("git_dirty") == "true" else "")
+                      for case in cases})
     ds.attrs.update(
         title=f"wetsim study {study}",
         history=f"{SOURCE}: combined {len(parts)} case files",
         study=study,
+        **provenance(),
+        case_git_commits=" ".join(commits),
     )
     return ds
 

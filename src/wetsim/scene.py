@@ -99,6 +99,14 @@ class Case:
         return solve_kind(self.substrate)
 
     @property
+    def solver(self):
+        """The solver of the case: ``analytic``, ``dft_rigid`` or ``dft_coupled`` (the keys of
+        :data:`wetsim.provenance.SOLVER_ENTRIES`, whose code hash reruns the case)."""
+        if self.model == "analytic":
+            return "analytic"
+        return "dft_rigid" if self.kind == "rigid" else "dft_coupled"
+
+    @property
     def substrate_angle(self):
         """Opening angle of the undeformed solid (pi: flat)."""
         return self.substrate.theta_S if self.substrate.kind == "rigid" else math.pi

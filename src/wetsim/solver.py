@@ -35,6 +35,8 @@ from wetsim.stress import surface_force
 #: error about 10x (accuracy-cost study).
 DFT_ORDER = 2.0
 MIN_ORDER = 0.5
+#: The continuations of a coupled case: the solve, and the error-estimate solves.
+SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
 #: Results of a case that are NaN unless it converged (diagnostics stay).
 DIAGNOSTIC_VALUES = {"measure_distance", "n_nodes", "spacing_at_line", "growth_ratio", "extent",
                      "tolerance", "continuation_steps", "continuation_folds", "softness_reached",
@@ -193,22 +195,25 @@ def solve_dft_rigid(case, deadline=None):
                       reason=reason)
 
 
-def solve_dft_elastic(case, deadline=None):
+def solve_dft_elastic(case, deadline=None, progress=None):
     """Sharp-kink DFT coupled to the elastic layer (wetsim.coupled), continuation in softness.
 
     The error estimates of theta_L, theta_S and the ridge height compare
-    with a solve at twice the spacing (skipped when the first one failed).
+    with solves at 2 and 4 times the spacing (skipped when the first one
+    failed).  ``progress(label, step)``, if given, hears of every step of
+    each continuation (:class:`wetsim.continuation.ContinuationStep`), with
+    ``label`` one of :data:`SOLVES`.
     """
     start = time.perf_counter()
-    problem, solution = _coupled(case, case.resolution, deadline)
+    problem, solution = _coupled(case, case.resolution, deadline, progress, SOLVES[0])
     describe = case.resolution.describe() + f"; {problem.n_solid} solid nodes"
 
-    def progress(result):
+    def branch_reached(result):
         return (f"continuation reached softness {result.softness_reached:.4g} of "
                 f"{case.softness:g} in {result.continuation_steps} steps")
 
     if not solution.converged:      # no state at the target softness: nothing to measure
-        status, reason = _status(solution, None, case.resolution, progress)
+        status, reason = _status(solution, None, case.resolution, branch_reached)
         values = {**dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan),
                   "continuation_steps": solution.continuation_steps,
                   "continuation_folds": solution.folds,
@@ -216,9 +221,10 @@ def solve_dft_elastic(case, deadline=None):
         return CaseResult(case, values, converged=False, residual=solution.residual,
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
-    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline)
+    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress,
+                                      SOLVES[1])
     coarser_resolution = _coarser(case.resolution)
-    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline)
+    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2])
                                 if coarser_resolution else (None, None))
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
@@ -256,7 +262,7 @@ def solve_dft_elastic(case, deadline=None):
         "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
         "t_z": ("solid", traction[:, 1]),
     }
-    status, reason = _status(solution, coarse, case.resolution, progress)
+    status, reason = _status(solution, coarse, case.resolution, branch_reached)
     warning = ""
     if gradient > LINEAR_ELASTICITY_LIMIT:
         warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
@@ -267,24 +273,28 @@ def solve_dft_elastic(case, deadline=None):
                       profiles=profiles, status=status, reason=reason, warning=warning)
 
 
-def _coupled(case, resolution, deadline):
+def _coupled(case, resolution, deadline, progress, label):
     problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
                              resolution, transmission=case.transmission,
                              horizontal_displacement=case.substrate.horizontal_displacement)
-    return problem, solve_with_continuation(problem, case.softness, deadline=deadline)
+    report = None if progress is None else (lambda step: progress(label, step))
+    return problem, solve_with_continuation(problem, case.softness, deadline=deadline,
+                                            progress=report)
 
 
-def solve_dft(case, deadline=None):
+def solve_dft(case, deadline=None, progress=None):
     """Sharp-kink DFT model on a rigid wedge or on the elastic layer."""
     if case.substrate.kind == "rigid" or case.softness == 0.0:
         return solve_dft_rigid(case, deadline)
-    return solve_dft_elastic(case, deadline)
+    return solve_dft_elastic(case, deadline, progress)
 
 
-def solve_case(case, time_limit=None):
+def solve_case(case, time_limit=None, progress=None):
     """Solve ``case`` (a validated :class:`wetsim.scene.Case`), never raising.
 
-    ``time_limit`` (s) stops the DFT solvers with ``status = "time_limit"``.
+    ``time_limit`` (s) stops the DFT solvers with ``status = "time_limit"``;
+    ``progress(label, step)`` hears of every continuation step of a coupled
+    case (:func:`solve_dft_elastic`).
     An exception inside a solver is a failed case (``status = "error"``,
     its traceback in ``reason``), so that one case never stops a study.
     """
@@ -292,7 +302,7 @@ def solve_case(case, time_limit=None):
     try:
         if case.model == "analytic":
             return solve_analytic(case)
-        return solve_dft(case, None if time_limit is None else start + time_limit)
+        return solve_dft(case, None if time_limit is None else start + time_limit, progress)
     except Exception as error:   # noqa: BLE001 (any failure of the numerics is reported)
         angles = dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan)
         return CaseResult(case, angles, converged=False, residual=math.nan, iterations=0,

@@ -3,9 +3,9 @@
 # results/scenes/NAME/); otherwise the studies of config/config.yaml.
 import yaml
 
-import wetsim
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
+from wetsim.provenance import code_hash
 from wetsim.scene import ParameterError
 from wetsim.scenes import load_scene
 from wetsim.study import expand_config, time_limits
@@ -46,8 +46,10 @@ for _kind, _entries in (("figures", FIGURES), ("tables", TABLES)):
 # Figures drawn from the case files (interface profiles), not only from datasets.
 PROFILE_OUTPUTS = {"fig1_profiles"}
 
-# Results depend on the solver: a new wetsim version reruns every case.
-SOLVER_VERSION = wetsim.__version__
+# A case depends on the source of its solver (wetsim.provenance.code_hash): a change of
+# that code reruns the cases of that solver, and only those.
+def solver_code(case_id):
+    return code_hash(ALL_CASES[case_id].solver)
 
 
 wildcard_constraints:

@@ -1,0 +1,128 @@
+"""Where a result comes from: versions, the git state of the checkout, and hashes.
+
+Every case file and study dataset records :func:`provenance` (the wetsim
+version, the git commit and whether the tree was dirty when wetsim runs
+from a checkout, the versions of the numerical libraries) and a case file
+adds the hash of its case and the hash of the code of its solver.
+
+:func:`code_hash` is what the pipeline gives the rule ``solve_case`` as a
+parameter, so that Snakemake reruns exactly the cases whose solver's code
+changed: the hash covers the source of the modules that solve that kind of
+case (:data:`SOLVER_ENTRIES` and every ``wetsim`` module they import,
+found by reading their ``import`` statements) and of :data:`COMMON`, the
+modules every case goes through (the dispatch and error estimates of
+``solver``, the file contract of ``io``, the statuses), whose own imports
+are the other solvers' entries.  ``scene`` and ``validation`` (what a case
+is and which values it may take) are not covered: every value a case's
+result depends on is in its identity, which the rule has as a parameter
+too.
+"""
+
+import ast
+import functools
+import hashlib
+import importlib.metadata
+import json
+import platform
+import subprocess
+from pathlib import Path
+
+import wetsim
+
+PACKAGE = Path(wetsim.__file__).resolve().parent
+
+#: The modules that solve each kind of case (wetsim.scene.Case.solver).
+SOLVER_ENTRIES = {
+    "analytic": ("wedge",),
+    "dft_rigid": ("interface", "stress", "geometry", "resolution"),
+    "dft_coupled": ("coupled", "continuation", "elastic", "transmission", "interface",
+                    "stress", "geometry", "resolution"),
+}
+#: Modules of every solve.
+COMMON = ("solver", "io", "status", "provenance", "_jit")
+#: Libraries whose version is recorded with every result.
+LIBRARIES = ("numpy", "scipy", "numba", "xarray", "netCDF4")
+
+
+def imported_modules(name, package=PACKAGE):
+    """``name`` and every wetsim module it imports, directly or not (from the source)."""
+    seen, todo = set(), [name]
+    while todo:
+        module = todo.pop()
+        if module in seen:
+            continue
+        seen.add(module)
+        tree = ast.parse((package / f"{module}.py").read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module:
+                if node.module == "wetsim":
+                    todo.extend(alias.name for alias in node.names
+                                if (package / f"{alias.name}.py").exists())
+                elif node.module.startswith("wetsim."):
+                    todo.append(node.module.split(".")[1])
+            elif isinstance(node, ast.Import):
+                todo.extend(alias.name.split(".")[1] for alias in node.names
+                            if alias.name.startswith("wetsim."))
+    return seen
+
+
+def solver_modules(solver, package=PACKAGE):
+    """The sorted module names whose source :func:`code_hash` covers for ``solver``."""
+    names = set(COMMON)
+    for entry in SOLVER_ENTRIES[solver]:
+        names |= imported_modules(entry, package)
+    return sorted(names)
+
+
+@functools.cache
+def code_hash(solver, package=PACKAGE):
+    """SHA-256 (16 hex digits) of the source of :func:`solver_modules` of ``solver``."""
+    digest = hashlib.sha256()
+    for name in solver_modules(solver, package):
+        digest.update(name.encode() + b"\0" + (package / f"{name}.py").read_bytes() + b"\0")
+    return digest.hexdigest()[:16]
+
+
+def case_hash(identity):
+    """SHA-256 (16 hex digits) of a case's identity (:meth:`wetsim.scene.Case.identity`)."""
+    text = json.dumps(identity, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _git(*args):
+    return subprocess.run(["git", "-C", str(PACKAGE), *args], capture_output=True, text=True,
+                          timeout=30)
+
+
+@functools.cache
+def git_state():
+    """``(commit, dirty)`` of the checkout wetsim runs from; ``("", "unknown")`` otherwise.
+
+    wetsim runs from a checkout when its package folder is ``src/wetsim`` of a
+    git work tree (an editable install); ``dirty`` is ``"true"`` when a
+    tracked file differs from the commit or an untracked file is not ignored.
+    """
+    try:
+        top = _git("rev-parse", "--show-toplevel")
+        if top.returncode != 0 or Path(top.stdout.strip()) / "src" / "wetsim" != PACKAGE:
+            return "", "unknown"
+        commit = _git("rev-parse", "HEAD").stdout.strip()
+        status = _git("status", "--porcelain")
+    except (OSError, subprocess.SubprocessError):
+        return "", "unknown"
+    if not commit or status.returncode != 0:
+        return "", "unknown"
+    return commit, "true" if status.stdout.strip() else "false"
+
+
+@functools.cache
+def provenance():
+    """Global attributes of every file: versions, git commit and dirtiness, the host's Python."""
+    commit, dirty = git_state()
+    record = {"wetsim_version": wetsim.__version__,
+              "git_commit": commit or "none: not run from a git checkout",
+              "git_dirty": dirty,
+              "python_version": platform.python_version()}
+    for library in LIBRARIES:
+        record[f"{library}_version"] = importlib.metadata.version(library)
+    return record
