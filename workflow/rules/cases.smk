@@ -2,11 +2,12 @@
 
 
 rule numba_cache:
-    """Compile the numba kernels once before the fan-out (cached on disk)."""
+    """Compile the numba kernels once before the first fan-out (cached on disk).
+
+    No params: it runs once per results folder.  After a change of the kernels' code
+    the first case jobs recompile them (numba's cache notices the new source)."""
     output:
         "results/numba_cache.json",
-    params:
-        solver_version=SOLVER_VERSION,
     log:
         "results/logs/numba_cache.log",
     script:
@@ -16,14 +17,18 @@ rule numba_cache:
 rule solve_case:
     """Solve one case; a case that fails still writes its file (converged = 0, status)."""
     input:
+        # the kernels are compiled first; ancient: a new warm-up reruns no case (a case
+        # reruns when the code of its own solver changes, params.code).  A warm-up that
+        # reruns hides, for that invocation, the cases' own changes (Snakemake 9 does not
+        # check the jobs below a job that reruns): hence no params on numba_cache.
         lambda wildcards: (
-            rules.numba_cache.output if ALL_CASES[wildcards.case].model == "dft" else []
+            ancient(rules.numba_cache.output) if ALL_CASES[wildcards.case].model == "dft" else []
         ),
     output:
         "results/cases/{case}.nc",
     params:
         case=lambda wildcards: ALL_CASES[wildcards.case].identity(),
-        solver_version=SOLVER_VERSION,
+        code=lambda wildcards: solver_code(wildcards.case),
     log:
         "results/logs/cases/{case}.log",
     benchmark:
@@ -44,7 +49,18 @@ rule accuracy_cost:
         cases=[f"results/cases/{rung.case_id}.nc" for rung in RUNGS],
         benchmarks=[job_benchmark(rung.case_id) for rung in RUNGS],
     output:
-        ACCURACY_COST_OUTPUTS,
+        # the files of ACCURACY_COST, three of them in the report with their captions
+        **{name: path for name, path in ACCURACY_COST.items()
+           if name not in ("figure_png", "table_html", "presets_html")},
+        figure_png=report(ACCURACY_COST["figure_png"],
+                          caption="../report/accuracy_cost_figure.rst",
+                          category="Figures", subcategory="Accuracy and cost"),
+        table_html=report(ACCURACY_COST["table_html"],
+                          caption="../report/accuracy_cost_table.rst",
+                          category="Tables", subcategory="Accuracy and cost"),
+        presets_html=report(ACCURACY_COST["presets_html"],
+                            caption="../report/accuracy_presets_table.rst",
+                            category="Tables", subcategory="Accuracy and cost"),
     params:
         rungs=[dict(label=r.label, kind=r.kind, knob=r.knob, value=r.value, case_id=r.case_id)
                for r in RUNGS],

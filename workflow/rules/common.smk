@@ -61,11 +61,18 @@ def case_files(study):
     return [f"results/cases/{case_id}.nc" for case_id in CASES[study]]
 
 
-ACCURACY_COST_OUTPUTS = [
-    *(f"results/figures/accuracy_cost.{ext}" for ext in ("pdf", "png")),
-    *(f"results/tables/{name}.{ext}" for name in ("accuracy_cost", "accuracy_presets")
-      for ext in ("csv", "md")),
-]
+# The files of rule accuracy_cost, by output name: the figure, the ladders' table and the
+# proposed presets, each with its report view and caption.
+ACCURACY_COST = {
+    "figure_pdf": "results/figures/accuracy_cost.pdf",
+    "figure_png": "results/figures/accuracy_cost.png",
+    "figure_caption": "results/figures/accuracy_cost.caption.rst",
+    **{f"{key}_{ext}": f"results/tables/{name}.{ext}"
+       for key, name in (("table", "accuracy_cost"), ("presets", "accuracy_presets"))
+       for ext in ("csv", "md", "html")},
+    "table_caption": "results/tables/accuracy_cost.caption.rst",
+    "presets_caption": "results/tables/accuracy_presets.caption.rst",
+}
 
 
 def job_benchmark(case_id):
@@ -98,7 +105,7 @@ def scene_outputs():
 def all_outputs():
     outputs = [f"results/datasets/{study}.nc" for study in CASES]
     if RUNGS:
-        outputs += ACCURACY_COST_OUTPUTS
+        outputs += list(ACCURACY_COST.values())
     if SCENE:
         outputs += scene_outputs()
     for name in FIGURES:

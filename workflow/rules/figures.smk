@@ -11,7 +11,9 @@ rule figure:
         ),
     output:
         pdf="results/figures/{figure}.pdf",
-        png="results/figures/{figure}.png",
+        png=report("results/figures/{figure}.png", caption="../report/caption.rst",
+                   category="Figures", subcategory="Paper figures"),
+        caption="results/figures/{figure}.caption.rst",
     params:
         figure=lambda wildcards: wildcards.figure,
     wildcard_constraints:
@@ -33,7 +35,9 @@ rule scene_figure:
         ),
     output:
         pdf="results/scenes/{scene}/{figure}.pdf",
-        png="results/scenes/{scene}/{figure}.png",
+        png=report("results/scenes/{scene}/{figure}.png", caption="../report/caption.rst",
+                   category="Scene {scene}", subcategory="Figures"),
+        caption="results/scenes/{scene}/{figure}.caption.rst",
     params:
         figure=lambda wildcards: SCENE_FIGURE_FUNCTIONS[wildcards.figure],
     wildcard_constraints:

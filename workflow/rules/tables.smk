@@ -7,6 +7,9 @@ rule table:
     output:
         csv="results/tables/{table}.csv",
         md="results/tables/{table}.md",
+        html=report("results/tables/{table}.html", caption="../report/caption.rst",
+                    category="Tables", subcategory="Comparisons"),
+        caption="results/tables/{table}.caption.rst",
     params:
         table=lambda wildcards: wildcards.table,
     wildcard_constraints:
@@ -24,6 +27,9 @@ rule scene_cases:
     output:
         csv="results/scenes/{scene}/cases.csv",
         md="results/scenes/{scene}/cases.md",
+        html=report("results/scenes/{scene}/cases.html", caption="../report/caption.rst",
+                    category="Scene {scene}", subcategory="Cases"),
+        caption="results/scenes/{scene}/cases.caption.rst",
     params:
         table="cases",
     wildcard_constraints:
