@@ -110,7 +110,7 @@ def test_time_limit_ends_the_case_with_its_status_and_file(tmp_path):
 
 
 def test_an_exception_inside_a_solver_is_a_failed_case_not_a_crash(monkeypatch, tmp_path):
-    def broken(case, deadline=None):
+    def broken(case, deadline=None, progress=None):
         raise FloatingPointError("overflow in the elastic kernel")
 
     monkeypatch.setattr(solver, "solve_dft", broken)
