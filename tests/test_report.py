@@ -11,19 +11,13 @@ import html
 import json
 import math
 import re
-import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
+from pipeline import copy_pipeline, snakemake
 from wetsim import io, wedge
 
-ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 THETA_Y = 0.96
 
 TINY = {
@@ -63,10 +57,6 @@ TABLES = [*TINY["tables"], "accuracy_cost", "accuracy_presets"]
 NUMBER = r"(-?[0-9.]+(?:e-?[0-9]+)?)"
 
 
-def snakemake(workdir, *args):
-    return subprocess.run([*SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True)
-
-
 def script_variable(page, script_id):
     """The JSON value a ``<script id=...>var name = ...;</script>`` block of the report holds."""
     match = re.search(rf'<script id="{script_id}">\s*var \w+ = (.*?);\s*</script>', page, re.S)
@@ -81,11 +71,7 @@ def text_of(markup):
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     """(workdir, page, results, categories) of the tiny study's report."""
-    work = tmp_path_factory.mktemp("report")
-    shutil.copy(ROOT / "Snakefile", work / "Snakefile")
-    shutil.copytree(ROOT / "workflow", work / "workflow")
-    (work / "config").mkdir()
-    (work / "config" / "config.yaml").write_text(yaml.safe_dump(TINY))
+    work = copy_pipeline(tmp_path_factory.mktemp("report"), TINY)
     proc = snakemake(work, "--cores", "2")
     assert proc.returncode == 0, proc.stderr[-3000:]
     proc = snakemake(work, "--report", "report.html")

@@ -9,18 +9,17 @@ import math
 import os
 import re
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
+from pipeline import copy_pipeline
+from pipeline import snakemake as run_snakemake
 from wetsim import io, wedge
 
 ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 TINY = {
     "studies": {
@@ -57,8 +56,7 @@ TINY = {
 
 
 def snakemake(workdir, *args, env=None):
-    return subprocess.run([*SNAKEMAKE, "--cores", "2", *args], cwd=workdir,
-                          capture_output=True, text=True, env=env)
+    return run_snakemake(workdir, "--cores", "2", *args, env=env)
 
 
 def planned_jobs(workdir, env=None):
@@ -75,11 +73,7 @@ def planned_jobs(workdir, env=None):
 
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
-    work = tmp_path_factory.mktemp("study")
-    shutil.copy(ROOT / "Snakefile", work / "Snakefile")
-    shutil.copytree(ROOT / "workflow", work / "workflow")
-    (work / "config").mkdir()
-    (work / "config" / "config.yaml").write_text(yaml.safe_dump(TINY))
+    work = copy_pipeline(tmp_path_factory.mktemp("study"), TINY)
     proc = snakemake(work)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return work
@@ -247,12 +241,9 @@ def test_new_grid_value_reruns_only_what_depends_on_it(workdir):
 
 
 def test_bad_config_stops_the_run_naming_the_key(tmp_path):
-    shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
-    shutil.copytree(ROOT / "workflow", tmp_path / "workflow")
-    (tmp_path / "config").mkdir()
     bad = yaml.safe_load(yaml.safe_dump(TINY))
     bad["studies"]["fig4"]["substrate"]["softness"] = [-1.0]
-    (tmp_path / "config" / "config.yaml").write_text(yaml.safe_dump(bad))
+    copy_pipeline(tmp_path, bad)
     proc = snakemake(tmp_path, "--dry-run")
     assert proc.returncode != 0
     assert "studies.fig4" in proc.stderr + proc.stdout
@@ -260,16 +251,9 @@ def test_bad_config_stops_the_run_naming_the_key(tmp_path):
     assert not (tmp_path / "results").exists()
 
 
-def scene_workdir(tmp_path):
-    shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
-    shutil.copytree(ROOT / "workflow", tmp_path / "workflow")
-    shutil.copytree(ROOT / "config", tmp_path / "config")
-    return tmp_path
-
-
 def test_a_scene_runs_alone_with_its_results_under_its_name(tmp_path):
     """Water on glass: no elasticity at its accuracy, the closed form, Young's law."""
-    work = scene_workdir(tmp_path)
+    work = copy_pipeline(tmp_path)
     proc = snakemake(work, "--config", "scene=config/scenes/water_on_glass.yaml")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rows = read_csv(work / "results" / "scenes" / "water_on_glass" / "cases.csv")
@@ -281,7 +265,7 @@ def test_a_scene_runs_alone_with_its_results_under_its_name(tmp_path):
 
 
 def test_an_unphysical_scene_stops_the_run_naming_the_key(tmp_path):
-    work = scene_workdir(tmp_path)
+    work = copy_pipeline(tmp_path)
     scene = yaml.safe_load((work / "config" / "scenes" / "water_on_glass.yaml").read_text())
     scene["solid"]["E"] = "-3 kPa"
     (work / "config" / "scenes" / "bad.yaml").write_text(yaml.safe_dump(scene))
@@ -293,8 +277,7 @@ def test_an_unphysical_scene_stops_the_run_naming_the_key(tmp_path):
 
 def test_the_default_profile_is_applied(tmp_path):
     """Snakemake reads profiles/default next to the Snakefile (keep-going, rerun-incomplete)."""
-    work = scene_workdir(tmp_path)
-    shutil.copytree(ROOT / "profiles", work / "profiles")
+    work = copy_pipeline(tmp_path, profiles=True)
     proc = snakemake(work, "--dry-run", "--config", "scene=config/scenes/water_on_glass.yaml")
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "Using workflow specific profile profiles/default" in proc.stdout + proc.stderr
