@@ -34,11 +34,18 @@ rule solve_case:
     benchmark:
         job_benchmark("{case}")
     threads: 1
+    # on a cluster the analytic cases (under a second each) share SLURM jobs (the
+    # profile's group-components says how many); groups apply to cluster runs only
+    group:
+        lambda wildcards: "analytic_cases" if ALL_CASES[wildcards.case].model == "analytic" else None
     resources:
-        # the solver stops itself at time_limit (s) and writes the case; runtime
-        # (min) leaves a scheduler the margin to let it
+        # the DFT solvers stop themselves at time_limit (s) and write the case; runtime
+        # (min) leaves a scheduler the margin to let them; an analytic case takes < 1 s
         time_limit=lambda wildcards: TIME_LIMITS[wildcards.case],
-        runtime=lambda wildcards: TIME_LIMITS[wildcards.case] // 60 + 5,
+        runtime=lambda wildcards: (
+            ANALYTIC_RUNTIME if ALL_CASES[wildcards.case].model == "analytic"
+            else TIME_LIMITS[wildcards.case] // 60 + 5
+        ),
     script:
         "../scripts/solve_case.py"
 

@@ -46,6 +46,11 @@ for _kind, _entries in (("figures", FIGURES), ("tables", TABLES)):
 # Figures drawn from the case files (interface profiles), not only from datasets.
 PROFILE_OUTPUTS = {"fig1_profiles"}
 
+# Minutes a scheduler gives an analytic case (it takes well under a second; the job's
+# Snakemake starts in a few seconds).
+ANALYTIC_RUNTIME = 2
+
+
 # A case depends on the source of its solver (wetsim.provenance.code_hash): a change of
 # that code reruns the cases of that solver, and only those.
 def solver_code(case_id):

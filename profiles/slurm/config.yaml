@@ -1,0 +1,102 @@
+# Run the study on a SLURM cluster through snakemake-executor-plugin-slurm
+# (pip install -e '.[test]' installs it), from the repository root on a
+# filesystem the compute nodes share:
+#
+#   snakemake --profile profiles/slurm
+#
+# Account and partition are the site's: give them as default resources, e.g.
+#
+#   snakemake --profile profiles/slurm --default-resources slurm_account=ACCOUNT slurm_partition=PARTITION
+#
+# (or add them under default-resources below). Without them the plugin submits
+# without -A and to the cluster's default partition (sinfo's "*"). Per-rule
+# resources are under set-resources, so --default-resources replaces none of them.
+# Snakemake also applies the workflow profile profiles/default, whose keys
+# (cores, keep-going, rerun-incomplete, printshellcmds) take precedence over these.
+executor: slurm
+jobs: 100                 # SLURM jobs queued or running at a time
+latency-wait: 60          # s to wait for outputs to appear on a shared filesystem
+rerun-incomplete: true
+keep-going: true
+printshellcmds: true
+
+# Clusters without an accounting database (slurmdbd): job status from squeue,
+# which keeps finished jobs for MinJobAge (default 300 s) after they end.
+slurm-status-command: squeue
+slurm-no-account: true    # (plugin 2.8.0 accepts it but does not read it: with no
+                          # slurm_account it tries sacct, warns, submits without -A)
+# the jobs are short (analytic cases < 1 s, DFT 1-360 s): look at the queue often
+# (the plugin waits 10 s more each round in which no job ended, up to 180 s)
+slurm-init-seconds-before-status-checks: 10
+
+# Memory from measured job costs: a case's script peaks at 180-200 MB (analytic)
+# and 215-345 MB (DFT) (results/benchmarks/cases/*.tsv of the default study,
+# 2026-12-14); a whole SLURM job (two Snakemake processes, srun, the script)
+# peaked at 620-660 MB (analytic), 770 MB (DFT, fast), 700 MB (numba_cache,
+# datasets, tables) on the one-node test cluster (RSS summed over the job's
+# processes, 2026-12-15). solve_case keeps its own runtime (time_limit // 60 + 5
+# min) and threads (1); runtime elsewhere is minutes, 30 times what the jobs took.
+default-resources:
+  - mem_mb=1000
+  - runtime=15
+set-resources:
+  numba_cache:            # compiles the numba kernels once (or loads them): < 1 min
+    mem_mb: 1000
+    runtime: 15
+    cpus_per_task: 1
+  solve_case:
+    mem_mb: 1500
+    cpus_per_task: 1
+  study_dataset:          # a few seconds each
+    mem_mb: 1000
+    runtime: 5
+    cpus_per_task: 1
+  figure:
+    mem_mb: 1000
+    runtime: 5
+    cpus_per_task: 1
+  table:
+    mem_mb: 1000
+    runtime: 5
+    cpus_per_task: 1
+  scene_figure:
+    mem_mb: 1000
+    runtime: 5
+    cpus_per_task: 1
+  scene_cases:
+    mem_mb: 1000
+    runtime: 5
+    cpus_per_task: 1
+  accuracy_cost:
+    mem_mb: 1000
+    runtime: 10
+    cpus_per_task: 1
+
+# Grouping: a SLURM job costs seconds of scheduling and Snakemake start-up, more
+# than an analytic case takes. The rule solve_case puts the analytic cases in the
+# group analytic_cases (a DFT case, 1 s to minutes, is a SLURM job of its own):
+# up to 16 of them (independent jobs, i.e. 16 of the group's "components") go into
+# one SLURM job, which asks for 16 x 2 min. The aggregation rules (datasets,
+# figures, tables) of the study go into one job at the end.
+# The plugin runs the jobs of a group one after another (it starts the group's
+# Snakemake with --jobs 1, plugin issue #469), so a group job gets one CPU:
+# cpus_per_task=1 as a "local" resource limits each submitted job (not the whole
+# run; raise it for a grouped rule that needs more CPUs), and Snakemake stacks a
+# group's jobs in series to fit it, asking for the sum of their runtimes and the
+# largest mem_mb.
+# Measured on the one-node CI cluster (docs/cluster.md): 32 analytic cases took
+# 234-365 s ungrouped, 163-246 s in groups of 8, 124-331 s in groups of 16.
+resources:
+  - cpus_per_task=1
+set-resource-scopes:
+  - cpus_per_task=local
+groups:
+  study_dataset: aggregate
+  figure: aggregate
+  table: aggregate
+  scene_figure: aggregate
+  scene_cases: aggregate
+  accuracy_cost: aggregate
+group-components:
+  analytic_cases: 16
+  aggregate: 1000
