@@ -25,6 +25,12 @@ vectorised baseline and to cross-check them; it is not part of wetsim.
 """
 
 import math
+import os
+
+if __name__ == "__main__":
+    # the coupled-residual benchmark: one OpenBLAS thread unless the caller chose (set before
+    # numpy loads OpenBLAS; its default thread pool competes with numba's, profile_coupled.md)
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np
 
@@ -201,3 +207,309 @@ def residual(problem, angles):
     solid = problem.solid.boundary()
     return (domain_integral(liquid, lv) + problem.beta * domain_integral(solid, lv)
             - FLAT_POTENTIAL + problem.dp)
+
+
+# -- coupled residual (wetsim.coupled.CoupledProblem.residual) -----------------
+#
+# Written from the formulas of the wetsim.coupled and wetsim.transmission
+# docstrings.  Only the problem's set-up data are taken from the problem (node
+# abscissae, masks, the stress coefficients of eq. hap, the tensions, the
+# influence matrix G and the depth rule); every evaluation at a state is done
+# here in NumPy.
+
+class _Boundary:
+    """The three arrays :func:`domain_integral` reads (vertices, dir_in, dir_out)."""
+
+    def __init__(self, vertices, dir_in, dir_out):
+        self.vertices = np.asarray(vertices, dtype=np.float64)
+        self.dir_in = np.asarray(dir_in, dtype=np.float64)
+        self.dir_out = np.asarray(dir_out, dtype=np.float64)
+
+
+#: Targets per block of :func:`domain_integral_blocked` (memory: ~20 arrays of
+#: block x segments float64).
+TARGET_BLOCK = 1024
+
+
+def domain_integral_blocked(boundary, targets, block=TARGET_BLOCK):
+    """:func:`domain_integral` over blocks of ``block`` targets (bounded memory)."""
+    targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
+    return np.concatenate([domain_integral(boundary, targets[i:i + block])
+                           for i in range(0, len(targets), block)] or [np.zeros(0)])
+
+
+def menger_curvature(before, node, after):
+    """``kappa = -2 (a x b) / (|a| |b| |a + b|)``, ``a = node - before``, ``b = after - node``."""
+    a = node - before
+    b = after - node
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    norm = np.sqrt((a**2).sum(axis=1) * (b**2).sum(axis=1) * ((a + b) ** 2).sum(axis=1))
+    return -2.0 * cross / norm
+
+
+def central_difference(values, x):
+    """d values / dx at the nodes: central inside, one-sided at the two ends."""
+    out = np.empty_like(values)
+    out[1:-1] = (values[2:] - values[:-2]) / (x[2:] - x[:-2])[:, None]
+    out[0] = (values[1] - values[0]) / (x[1] - x[0])
+    out[-1] = (values[-1] - values[-2]) / (x[-1] - x[-2])
+    return out
+
+
+def unit_tangents(P):
+    """Tangent of the circle through a node and its neighbours (``|b| u + |a| v``), normalised;
+    the end nodes take their segment's direction."""
+    steps = np.diff(P, axis=0)
+    lengths = np.sqrt((steps**2).sum(axis=1))
+    units = steps / lengths[:, None]
+    inner = lengths[1:, None] * units[:-1] + lengths[:-1, None] * units[1:]
+    tangents = np.vstack([units[:1], inner, units[-1:]])
+    return tangents / np.sqrt((tangents**2).sum(axis=1))[:, None]
+
+
+def coupled_residual(problem, z):
+    """``[R_L; R_S]`` of a ``wetsim.coupled.CoupledProblem`` at the unknowns ``z``.
+
+    ``R_L = I_L + beta I_S - 8/3`` at the interface nodes and
+    ``R_S = u / softness - G t`` at the solid nodes, ``t = -sigma (-Z', X')``
+    (plus ``-d(F t)/dx`` with vectorial transmission).
+    """
+    from wetsim.coupled import DEPTH_RULE
+
+    z = np.asarray(z, dtype=np.float64)
+    na, ns, c, x = problem.n_angles, problem.n_solid, problem.c, problem.x
+    angles = z[:na]
+    u = z[na:].reshape(2, ns).T
+    P = np.column_stack([x + u[:, 0] if problem.horizontal_displacement else x, u[:, 1]])
+
+    # interface nodes from the contact line P[c]; the liquid is bounded by the wet solid
+    # (in along -x) and the interface (out along the far ray); the solid by the whole surface
+    # (in along +x, out along -x)
+    steps = problem.lv_steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])])
+    lv = P[c] + np.vstack([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
+    far = np.array([math.cos(angles[-1]), math.sin(angles[-1])])
+    liquid = _Boundary(np.vstack([P[:c + 1], lv[1:]]), [-1.0, 0.0], far)
+    solid = _Boundary(P[::-1], [1.0, 0.0], [-1.0, 0.0])
+
+    r_L = (domain_integral(liquid, lv) + problem.beta * domain_integral(solid, lv)
+           - FLAT_POTENTIAL)
+
+    # sigma: eq. (hap) on the field nodes, + tension * curvature on the continuum nodes
+    sigma = np.zeros(ns)
+    points = P[problem.field]
+    sigma[problem.field] = (problem.c_L * domain_integral(liquid, points)
+                            + problem.c_S * domain_integral(solid, points) + problem.c_0)
+    j = np.flatnonzero(problem.laplace)
+    sigma[j] += problem.tension[j] * menger_curvature(P[j - 1], P[j], P[j + 1])
+    tangent = central_difference(P, x)
+    traction = -sigma[:, None] * np.column_stack([-tangent[:, 1], tangent[:, 0]])
+
+    if problem.transmission == "vectorial":
+        # F = -beta int_0^inf I_L(P - z n) dz near the line, its flat limits beyond
+        tangents = unit_tangents(P)
+        normals = np.column_stack([-tangents[:, 1], tangents[:, 0]])
+        depths, weights = DEPTH_RULE
+        F = np.where(problem.wet, -2.0 * problem.beta, 0.0)
+        d = problem.depth
+        targets = P[d, None, :] - depths[None, :, None] * normals[d, None, :]
+        I_L = domain_integral_blocked(liquid, targets.reshape(-1, 2)).reshape(d.sum(), -1)
+        F[d] = -problem.beta * (I_L @ weights)
+        traction -= central_difference(F[:, None] * tangents, x)
+
+    r_S = u.T.ravel() / problem.softness - problem.G @ traction.T.ravel()
+    return np.concatenate([r_L, r_S])
+
+
+# -- benchmark of the coupled residual ---------------------------------------
+#
+#     .venv/bin/python benchmarks/numpy_reference.py [--quick]
+#
+# numba against this NumPy reference, and the numba residual on 1 and on 2
+# threads, for CoupledProblem.residual at the 'default' resolution (theta_Y
+# 0.96, gamma_SV 1, h/a 1000, softness 10), normal and vectorial
+# transmission.  Writes results/benchmarks/coupled_residual.json and .md.  Runs with
+# one OpenBLAS thread unless OPENBLAS_NUM_THREADS is set (n != 1: files
+# coupled_residual_openblas<n>.*).
+
+#: Largest |numba - numpy| allowed, relative to max(1, max |R|) of each block
+#: (R_L and R_S), before anything is timed.
+COUPLED_AGREEMENT_TOL = 1e-12
+
+
+def _coupled_states(resolution):
+    """Problems (normal, vectorial) and the states to check them at: the rigid start, the
+    converged normal-transmission state at softness 10 and that state perturbed."""
+    from wetsim.continuation import solve_with_continuation
+    from wetsim.coupled import CoupledProblem
+    from wetsim.resolution import PRESETS
+
+    problems = {t: CoupledProblem(0.96, 1.0, 10.0, 1000.0, PRESETS[resolution], transmission=t)
+                for t in ("normal", "vectorial")}
+    normal = problems["normal"]
+    start = normal.rigid_start()
+    solution = solve_with_continuation(normal, 10.0, z_start=start)
+    if not solution.converged:
+        raise RuntimeError(f"the normal-transmission state did not converge: {solution.stop}")
+    converged = normal.join(solution.angles, solution.u)
+    rng = np.random.default_rng(2)
+    perturbed = converged.copy()
+    perturbed[:normal.n_angles] += rng.normal(scale=0.01, size=normal.n_angles)
+    perturbed[normal.n_angles:] *= 1.0 + rng.normal(scale=0.05, size=2 * normal.n_solid)
+    return problems, {"rigid start": start, "converged (normal, softness 10)": converged,
+                      "perturbed": perturbed}, solution
+
+
+def _coupled_agreement(problem, states):
+    worst = {}
+    for name, z in states.items():
+        a = problem.residual(z)
+        b = coupled_residual(problem, z)
+        na = problem.n_angles
+        for block, part in (("R_L", slice(0, na)), ("R_S", slice(na, None))):
+            scale = max(1.0, float(np.max(np.abs(a[part]))))
+            error = float(np.max(np.abs(a[part] - b[part]))) / scale
+            worst[f"{name}: {block}"] = error
+    return worst
+
+
+def _alternate(calls, repeats, setup=None):
+    """Wall and CPU seconds per call of ``calls`` (name -> (callable, batch)), timed
+    alternately; ``setup(name)`` runs before each sample."""
+    import time
+    wall = {name: [] for name in calls}
+    cpu = {name: [] for name in calls}
+    for _ in range(repeats):
+        for name, (call, k) in calls.items():
+            if setup is not None:
+                setup(name)
+            w, c = time.perf_counter(), time.process_time()
+            for _ in range(k):
+                call()
+            wall[name].append((time.perf_counter() - w) / k)
+            cpu[name].append((time.process_time() - c) / k)
+    return wall, cpu
+
+
+def coupled_main(argv=None):
+    import argparse
+    import datetime
+    import json
+    import sys
+    from pathlib import Path
+
+    import numba
+
+    here = Path(__file__).resolve().parent
+    sys.path.insert(0, str(here))
+    from bench_interface import (batch_size, busy_lines, cpu_busy_fraction, machine,
+                                 markdown_table, summary)
+
+    parser = argparse.ArgumentParser(description="numba against NumPy for the coupled residual")
+    parser.add_argument("--quick", action="store_true", help="fast preset, fewer repetitions")
+    args = parser.parse_args(argv)
+    resolution = "fast" if args.quick else "default"
+    repeats = 5 if args.quick else 15
+    out_dir = here.parent / "results" / "benchmarks"
+    out_dir.mkdir(parents=True, exist_ok=True)
+
+    load_before = list(os.getloadavg())
+    busy_before = cpu_busy_fraction()
+    problems, states, solution = _coupled_states(resolution)
+    z = states["converged (normal, softness 10)"]
+    results = {}
+    for transmission, problem in problems.items():
+        agreement = _coupled_agreement(problem, states)
+        worst = max(agreement.values())
+        if not worst <= COUPLED_AGREEMENT_TOL:
+            raise AssertionError(f"{transmission}: numpy reference and numba residual differ by "
+                                 f"{worst:.3e} (relative) > {COUPLED_AGREEMENT_TOL:g}: {agreement}")
+        numba_call = lambda p=problem: p.residual(z)  # noqa: E731
+        numpy_call = lambda p=problem: coupled_residual(p, z)  # noqa: E731
+        calls = {"numba": (numba_call, batch_size(numba_call)),
+                 "numpy": (numpy_call, batch_size(numpy_call))}
+        s, s_cpu = _alternate(calls, repeats)
+        available = int(numba.config.NUMBA_NUM_THREADS)
+        original = numba.get_num_threads()
+        counts = [n for n in (1, 2) if n <= available]
+        numba.set_num_threads(max(counts))
+        k = batch_size(numba_call)
+        thread_calls = {f"{n}_threads": (numba_call, k) for n in counts}
+        try:
+            t, t_cpu = _alternate(thread_calls, repeats,
+                                  setup=lambda name: numba.set_num_threads(int(name[0])))
+        finally:
+            numba.set_num_threads(original)
+        entry = {
+            "unknowns": problem.n_angles + 2 * problem.n_solid,
+            "interface_nodes": problem.n_angles, "solid_nodes": problem.n_solid,
+            "agreement_relative": agreement, "agreement_max": worst,
+            "numba_s": summary(s["numba"]), "numpy_s": summary(s["numpy"]),
+            "ratio_numpy_over_numba": summary([b / a for a, b in zip(s["numba"], s["numpy"])]),
+            "ratio_numpy_over_numba_cpu": summary([b / a for a, b in
+                                                   zip(s_cpu["numba"], s_cpu["numpy"])]),
+            "numba_cpu_s": summary(s_cpu["numba"]), "numpy_cpu_s": summary(s_cpu["numpy"]),
+            "calls_per_sample": {n: kk for n, (_, kk) in calls.items()},
+            **{name: summary(v) for name, v in t.items()},
+            **{f"{name}_cpu": summary(v) for name, v in t_cpu.items()},
+        }
+        if len(counts) == 2:
+            entry["speedup_2_over_1"] = summary([a / b for a, b in
+                                                 zip(t["1_threads"], t["2_threads"])])
+        results[transmission] = entry
+        print(f"{transmission}: numpy/numba {entry['ratio_numpy_over_numba']['median']:.1f}",
+              flush=True)
+    busy_after = cpu_busy_fraction()
+    record = {"benchmark": "coupled_residual",
+              "timestamp": datetime.datetime.now(datetime.timezone.utc).isoformat(
+                  timespec="seconds"),
+              "machine": machine(), "load_average_at_start": load_before,
+              "busy_fraction_before": busy_before, "busy_fraction_after": busy_after,
+              "settings": {"resolution": resolution, "theta_Y": 0.96, "gamma_SV": 1.0,
+                           "softness": 10.0, "h_over_a": 1000.0, "repeats": repeats,
+                           "agreement_tol": COUPLED_AGREEMENT_TOL,
+                           "state": "converged normal-transmission state at softness 10 "
+                                    f"({solution.continuation_steps} continuation steps)"},
+              "results": results}
+    name = "coupled_residual_quick" if args.quick else "coupled_residual"
+    if os.environ.get("OPENBLAS_NUM_THREADS", "1") != "1":
+        name += f"_openblas{os.environ['OPENBLAS_NUM_THREADS']}"
+    (out_dir / f"{name}.json").write_text(json.dumps(record, indent=2) + "\n")
+    m = record["machine"]
+
+    def fmt(seconds):
+        return f"{seconds * 1e3:.1f} ms" if seconds < 1 else f"{seconds:.2f} s"
+
+    lines = ["# Coupled residual: numba against NumPy, 1 against 2 threads", "",
+             f"{record['timestamp']}; {m['cpu_model']}, nproc {m['nproc']}, numba "
+             f"{m['numba_version']} ({m['numba_threads']} threads, {m['numba_threading_layer']}), "
+             f"numpy {m['numpy_version']}; load average {load_before[0]:.2f} at start, "
+             f"{m['load_average_1_5_15'][0]:.2f} at end (1 min); OPENBLAS_NUM_THREADS "
+             f"{os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}.", "",
+             f"`CoupledProblem.residual` at the '{resolution}' resolution (theta_Y = 0.96, "
+             f"gamma_SV = 1, h/a = 1000, softness 10) at the converged normal-transmission state, "
+             f"against `numpy_reference.coupled_residual` (plain NumPy, the same formulas); both "
+             f"agree to {COUPLED_AGREEMENT_TOL:g} (relative to max(1, max |R|) of R_L and of R_S) "
+             f"at the rigid start, the converged state and a perturbed state before any timing. "
+             f"Medians of {repeats} alternated samples.", ""]
+    lines += busy_lines(busy_before, busy_after)
+    lines += markdown_table(
+        ["transmission", "unknowns", "max difference", "numba", "numpy", "numpy / numba",
+         "numpy / numba (CPU time)", "numba 1 thread", "numba 2 threads", "speed-up 2 over 1",
+         "CPU time 1 thread / 2 threads"],
+        [[tr, str(e["unknowns"]), f"{e['agreement_max']:.1e}", fmt(e["numba_s"]["median"]),
+          fmt(e["numpy_s"]["median"]), f"{e['ratio_numpy_over_numba']['median']:.1f}",
+          f"{e['ratio_numpy_over_numba_cpu']['median']:.1f}",
+          fmt(e["1_threads"]["median"]), fmt(e["2_threads"]["median"]) if "2_threads" in e
+          else "n/a", f"{e['speedup_2_over_1']['median']:.2f}" if "speedup_2_over_1" in e
+          else "n/a",
+          f"{fmt(e['1_threads_cpu']['median'])} / {fmt(e['2_threads_cpu']['median'])}"
+          if "2_threads_cpu" in e else "n/a"] for tr, e in results.items()])
+    lines += ["", "Wall times are what a run waits for; the CPU time (all threads of the process) "
+              "shows the work, including the spinning of idle numba threads. The NumPy reference "
+              "runs its array code on one thread (only G @ t may use BLAS threads)."]
+    (out_dir / f"{name}.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    coupled_main()

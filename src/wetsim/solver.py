@@ -15,6 +15,7 @@ import traceback
 from dataclasses import dataclass, field
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from wetsim import geometry, wedge
 from wetsim.continuation import solve_with_continuation
@@ -37,6 +38,12 @@ DFT_ORDER = 2.0
 MIN_ORDER = 0.5
 #: The continuations of a coupled case: the solve, and the error-estimate solves.
 SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
+#: BLAS threads of a solve.  Its LU factorisations are of a few hundred unknowns, where
+#: OpenBLAS threads cost more than they gain and compete with numba's threads: the LU of
+#: the 751 unknowns of a coupled case took 204 ms on OpenBLAS's two threads against 11 ms
+#: on one (benchmarks/profile_coupled.py, 2026-12-15, loaded host).  The pipeline's jobs
+#: get one BLAS thread from Snakemake already; this holds for every caller.
+BLAS_THREADS = 1
 #: Results of a case that are NaN unless it converged (diagnostics stay).
 DIAGNOSTIC_VALUES = {"measure_distance", "n_nodes", "spacing_at_line", "growth_ratio", "extent",
                      "tolerance", "continuation_steps", "continuation_folds", "softness_reached",
@@ -302,7 +309,8 @@ def solve_case(case, time_limit=None, progress=None):
     try:
         if case.model == "analytic":
             return solve_analytic(case)
-        return solve_dft(case, None if time_limit is None else start + time_limit, progress)
+        with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
+            return solve_dft(case, None if time_limit is None else start + time_limit, progress)
     except Exception as error:   # noqa: BLE001 (any failure of the numerics is reported)
         angles = dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan)
         return CaseResult(case, angles, converged=False, residual=math.nan, iterations=0,

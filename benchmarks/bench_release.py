@@ -1,0 +1,114 @@
+"""This tree against a previous release, side by side in one run (not a test).
+
+    python benchmarks/bench_release.py --release-src /tmp/old/src [--repeats 3]
+
+``--release-src`` is the ``src`` folder of a checkout of the release (for instance
+``git worktree add /tmp/old v0.3.0``).  Each case is solved by ``solve_case`` in a
+child process per version, the versions alternating, after one untimed warm-up
+solve per version (numba's cache); the child reports the solve's wall time and the
+angles, so both the speed ratio and the change of the results are measured.
+Writes ``results/benchmarks/release.{json,md}`` with the machine, the versions and the
+load.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
+
+OUT = ROOT / "results" / "benchmarks"
+THIS_SRC = ROOT / "src"
+
+CASES = {
+    "rigid flat, default": {"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+                            "resolution": "default", "substrate": {"kind": "rigid"}},
+    **{f"{transmission} softness {softness:g}, h/a 1000, default": {
+        "model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "resolution": "default",
+        "substrate": {"kind": "elastic", "softness": softness, "h_over_a": 1000,
+                      "transmission": transmission}}
+       for transmission, softness in (("normal", 10.0), ("normal", 1000.0),
+                                      ("vectorial", 1000.0))},
+}
+
+CHILD = """
+import json, sys, time
+from wetsim.scene import case_from_mapping
+from wetsim.solver import solve_case
+import wetsim
+case = case_from_mapping(json.loads(sys.argv[1]))
+start = time.perf_counter()
+result = solve_case(case)
+seconds = time.perf_counter() - start
+print(json.dumps({"version": wetsim.__version__, "seconds": seconds, "status": result.status,
+                  "theta_L": result.values["theta_L"], "theta_S": result.values["theta_S"]}))
+"""
+
+
+def solve(src, mapping):
+    """One solve in a child process with ``src`` first on the path: its JSON record."""
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    proc = subprocess.run([sys.executable, "-c", CHILD, json.dumps(mapping)], env=env,
+                          capture_output=True, text=True, check=True)
+    return json.loads(proc.stdout.splitlines()[-1])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--release-src", type=Path, required=True)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    versions = {"release": args.release_src, "this tree": THIS_SRC}
+    busy_before = cpu_busy_fraction()
+    rows = []
+    for name, mapping in CASES.items():
+        for src in versions.values():
+            solve(src, mapping)                       # warm-up: numba's cache
+        samples = {label: [] for label in versions}
+        for _ in range(args.repeats):
+            for label, src in versions.items():
+                samples[label].append(solve(src, mapping))
+        old, new = samples["release"], samples["this tree"]
+        row = {"case": name, "release_version": old[0]["version"],
+               "release_s": [r["seconds"] for r in old], "this_s": [r["seconds"] for r in new],
+               "status": sorted({r["status"] for r in old + new}),
+               "delta_theta_L": new[0]["theta_L"] - old[0]["theta_L"],
+               "delta_theta_S": new[0]["theta_S"] - old[0]["theta_S"]}
+        row["ratio"] = statistics.median(row["release_s"]) / statistics.median(row["this_s"])
+        rows.append(row)
+        print(name, f"{row['ratio']:.2f}x", row["release_s"], row["this_s"], flush=True)
+    busy_after = cpu_busy_fraction()
+    record = {"machine": machine(), "date": time.strftime("%Y-%m-%d %H:%M %Z"),
+              "load_average": os.getloadavg(), "busy_fraction_before": busy_before,
+              "busy_fraction_after": busy_after, "release_src": str(args.release_src),
+              "rows": rows}
+    OUT.mkdir(parents=True, exist_ok=True)
+    (OUT / "release.json").write_text(json.dumps(record, indent=2))
+    lines = ["# This tree against a previous release, side by side", "",
+             f"{record['date']}; {record['machine']['cpu_model']}, nproc "
+             f"{record['machine']['nproc']}; load average {record['load_average'][0]:.2f}; "
+             f"solve_case in a child process per solve, versions alternating, after a "
+             f"warm-up solve each; release {rows[0]['release_version']} from "
+             f"{args.release_src}.", ""]
+    lines += busy_lines(busy_before, busy_after)
+    lines += markdown_table(
+        ["case", "release (s)", "this tree (s)", "speed-up (medians)",
+         "change of theta_L, theta_S (rad)", "status"],
+        [[r["case"], ", ".join(f"{x:.2f}" for x in r["release_s"]),
+          ", ".join(f"{x:.2f}" for x in r["this_s"]), f"{r['ratio']:.2f}x",
+          f"{r['delta_theta_L']:.1e}, {r['delta_theta_S']:.1e}", ", ".join(r["status"])]
+         for r in rows])
+    (OUT / "release.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

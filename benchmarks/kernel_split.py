@@ -1,0 +1,142 @@
+"""Where the time of one ``wetsim.domain._integral_kernel`` call goes (benchmark helper).
+
+The kernel sums, over every (target, segment) pair, the outer pieces of the
+segment (``|t| >= t1``: an ``atan2`` for the subtended angle and the
+closed-form ``rho^-5`` tail) and, for pairs within the unit circle, the
+inner piece (Gauss-Legendre of order ``domain.GAUSS_ORDER`` of ``g(rho)``,
+each node an ``asin``-free ``sin``/``cos`` plus ``f`` by its 40-term series or
+its closed form).  The three kernels here run the same loops with the same
+compiled helpers of :mod:`wetsim.domain` and the same fastmath flags, but
+do only the outer pieces, only the inner pieces, or only the loop and the
+local coordinates, so the cost of a call splits into those parts.  They are
+compiled on first use and cached by numba (``benchmarks/__pycache__``).
+Timed with one numba thread by default (a loaded machine disturbs a single
+thread least) and summarised by the minimum over interleaved rounds.
+"""
+
+import numba
+import numpy as np
+
+from wetsim import domain
+from wetsim._jit import FASTMATH
+from wetsim.potentials import P_INF
+
+_local = domain._local
+_inner_radius = domain._inner_radius
+_sweep = domain._sweep
+_moment5 = domain._moment5
+_inner_remainder = domain._inner_remainder
+
+_njit = numba.njit(parallel=True, fastmath=set(FASTMATH), error_model="numpy", cache=True)
+
+
+@_njit
+def outer_only(start, tangent, s0, s1, arc, targets):
+    out = np.empty(targets.shape[0])
+    for m in numba.prange(targets.shape[0]):
+        rx = targets[m, 0]
+        rz = targets[m, 1]
+        omega = arc
+        integral = 0.0
+        for j in range(start.shape[0]):
+            d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
+            t1 = _inner_radius(d)
+            if ta < -t1:
+                q = min(tb, -t1)
+                omega += _sweep(d, ta, q)
+                integral += 0.5 * d * _moment5(d, ta, q)
+            if tb > t1:
+                p = max(ta, t1)
+                omega += _sweep(d, p, tb)
+                integral += 0.5 * d * _moment5(d, p, tb)
+        out[m] = P_INF * omega - integral
+    return out
+
+
+@_njit
+def inner_only(start, tangent, s0, s1, targets, gl_x, gl_w):
+    out = np.empty(targets.shape[0])
+    for m in numba.prange(targets.shape[0]):
+        rx = targets[m, 0]
+        rz = targets[m, 1]
+        integral = 0.0
+        for j in range(start.shape[0]):
+            d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
+            t1 = _inner_radius(d)
+            na = max(ta, -t1)
+            nb = min(tb, t1)
+            if na < nb:
+                integral += d * _inner_remainder(d, t1, na, nb, gl_x, gl_w)
+        out[m] = integral
+    return out
+
+
+@_njit
+def loop_only(start, tangent, s0, s1, targets):
+    out = np.empty(targets.shape[0])
+    for m in numba.prange(targets.shape[0]):
+        rx = targets[m, 0]
+        rz = targets[m, 1]
+        total = 0.0
+        for j in range(start.shape[0]):
+            d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
+            total += _inner_radius(d) + ta - tb
+        out[m] = total
+    return out
+
+
+def inner_pairs(boundary, targets):
+    """Number of (target, segment) pairs of ``boundary`` that have an inner piece."""
+    start, tangent, s0, s1 = domain._segment_table(boundary)
+    targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
+    count = 0
+    for chunk in np.array_split(targets, max(1, len(targets) // 512)):
+        px = start[None, :, 0] - chunk[:, None, 0]
+        pz = start[None, :, 1] - chunk[:, None, 1]
+        tx, tz = tangent[None, :, 0], tangent[None, :, 1]
+        t_start = px * tx + pz * tz
+        d = px * tz - pz * tx
+        t1 = np.sqrt(np.clip((1.0 - d) * (1.0 + d), 0.0, None))
+        inside = np.abs(d) < 1.0
+        na = np.maximum(t_start + s0[None, :], -t1)
+        nb = np.minimum(t_start + s1[None, :], t1)
+        count += int(np.count_nonzero(inside & (na < nb)))
+    return count
+
+
+def split(boundary, targets, rounds=7, budget=0.05, threads=1):
+    """Seconds per call of the full kernel and of its parts (minimum over ``rounds``
+    interleaved rounds of batches of about ``budget`` s each, with ``threads`` numba
+    threads), pairs and pairs with an inner piece."""
+    import time
+    start, tangent, s0, s1 = domain._segment_table(boundary)
+    arc = domain._arc_at_infinity(boundary)
+    targets = np.ascontiguousarray(np.asarray(targets, dtype=np.float64).reshape(-1, 2))
+    gx, gw = domain._GL_X, domain._GL_W
+    calls = {
+        "full": lambda: domain._integral_kernel(start, tangent, s0, s1, arc, targets, gx, gw),
+        "outer_only": lambda: outer_only(start, tangent, s0, s1, arc, targets),
+        "inner_only": lambda: inner_only(start, tangent, s0, s1, targets, gx, gw),
+        "loop_only": lambda: loop_only(start, tangent, s0, s1, targets),
+    }
+    original = numba.get_num_threads()
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    try:
+        batches = {}
+        for name, call in calls.items():
+            call()                                  # compile / warm
+            begin = time.perf_counter()
+            call()
+            batches[name] = max(1, int(budget / max(time.perf_counter() - begin, 1e-7)))
+        best = dict.fromkeys(calls, float("inf"))
+        for _ in range(rounds):
+            for name, call in calls.items():
+                begin = time.perf_counter()
+                for _ in range(batches[name]):
+                    call()
+                best[name] = min(best[name], (time.perf_counter() - begin) / batches[name])
+    finally:
+        numba.set_num_threads(original)
+    return {"targets": len(targets), "segments": len(start), "pairs": len(targets) * len(start),
+            "inner_pairs": inner_pairs(boundary, targets), "threads": threads,
+            **{f"{name}_s": value for name, value in best.items()}}
