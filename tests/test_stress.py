@@ -136,3 +136,21 @@ def test_a_dataset_says_which_nan_is_a_failed_case(tmp_path):
         if np.isnan(var.values).any():
             assert "not solved where converged = 0" in var.attrs["comment"], name
     assert np.isfinite(ds.theta_L.sel(softness=0.1)).all()
+
+
+def test_a_dft_solve_runs_blas_on_one_thread(monkeypatch):
+    """The LU factorisations of a few hundred unknowns run on one BLAS thread, whatever
+    the caller's setting (wetsim.solver.BLAS_THREADS; threads fought numba's)."""
+    from threadpoolctl import threadpool_info
+
+    seen = []
+
+    def record(case, deadline=None, progress=None):
+        seen.extend(pool["num_threads"] for pool in threadpool_info()
+                    if pool["user_api"] == "blas")
+        raise RuntimeError("recorded")
+
+    monkeypatch.setattr(solver, "solve_dft", record)
+    result = solve_case(corner("dft", 0.96, 1.0, 3.0, 100, "normal"))
+    assert result.status == "error" and "recorded" in result.reason
+    assert seen and set(seen) == {solver.BLAS_THREADS} == {1}
