@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from wetsim import wedge
-from wetsim.continuation import solve_with_continuation
+from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.resolution import PRESETS
@@ -120,3 +120,29 @@ def test_hard_cases_stay_stable(theta_Y, gamma_SV, transmission):
     assert np.all(np.isfinite(solution.u))
     assert 0.0 < theta_L < math.pi and 0.0 < theta_S < math.pi
     assert problem.surface(solution.u)[problem.c, 1] > 0.0  # the ridge points up
+
+
+@pytest.mark.parametrize("transmission", ["normal", "vectorial"])
+def test_newton_from_another_resolution_finds_the_continuation_solution(transmission):
+    """The error-estimate solves start from the solution sampled on their nodes
+    (continuation.solve_near): they must land on the state that the continuation from
+    the rigid state finds at that resolution."""
+    softness = 30.0
+    fine, fine_solution = coupled(softness, transmission)
+    coarse, by_continuation = coupled(softness, transmission, resolution=COARSE.refined(0.5))
+    z_fine = fine.join(fine_solution.angles, fine_solution.u)
+    near = solve_near(coarse, softness, fine, z_fine)
+    assert near.converged and near.continuation_steps == 1
+    assert by_continuation.continuation_steps > 3
+    assert np.max(np.abs(near.angles - by_continuation.angles)) < 1e-9
+    assert np.max(np.abs(near.u - by_continuation.u)) < 1e-9 * np.max(np.abs(near.u))
+
+
+def test_newton_from_a_far_state_falls_back_to_the_continuation():
+    softness = 30.0
+    problem, by_continuation = coupled(softness)
+    wrong = problem.rigid_start()
+    wrong[:problem.n_angles] += 2.0        # the interface turned by 2 rad: Newton fails
+    near = solve_near(problem, softness, problem, wrong)
+    assert near.converged and near.continuation_steps > 1
+    assert np.max(np.abs(near.angles - by_continuation.angles)) < 1e-9

@@ -314,3 +314,57 @@ def test_comoving_derivative_against_finite_differences(boundary):
                 - dm.domain_integral(minus, minus.vertices[k : k + 1])[0]
             ) / (2 * STEP)
             assert total[k, c] == pytest.approx(fd, rel=1e-6, abs=1e-8)
+
+
+@pytest.mark.parametrize("boundary", [curved_domain(), wedge(1.5)], ids=["curved", "wedge"])
+def test_ray_turn_derivative_against_finite_differences(boundary):
+    """docs/theory.md (D9a): turning the outgoing ray about its vertex."""
+    targets = np.r_[_derivative_targets(curved_domain()),
+                    boundary.vertices[-1:] + np.outer([0.3, 2.0], boundary.dir_out)]
+    phi = math.atan2(boundary.dir_out[1], boundary.dir_out[0])
+
+    def turned(step):
+        return dm.Boundary(boundary.vertices, boundary.dir_in,
+                           [math.cos(phi + step), math.sin(phi + step)])
+
+    fd = (dm.domain_integral(turned(STEP), targets)
+          - dm.domain_integral(turned(-STEP), targets)) / (2 * STEP)
+    assert np.allclose(dm.ray_turn_derivative(boundary, targets), fd, rtol=1e-6, atol=1e-8)
+
+
+# ------------------------------------------------- angles of far edges, telescoped
+
+def test_far_edges_crossing_the_cut_of_atan2_give_the_half_plane():
+    """A vertical boundary with many vertices passes left of every target, so its far
+    edges cross the targets' negative x axis: (D7) must still give h of the depth."""
+    rng = np.random.default_rng(5)
+    zs = np.sort(rng.uniform(-40.0, 40.0, 150))[::-1]
+    boundary = dm.Boundary(np.c_[np.zeros_like(zs), zs], [0.0, 1.0], [0.0, -1.0])  # x > 0
+    depth = np.array([0.0, 1e-9, 0.3, 0.99, 1.0, 1.7, 3.0, 12.0])
+    targets = np.array([[x, z] for x in depth for z in (zs[40], 0.5 * (zs[70] + zs[71]), 7.3)])
+    assert np.allclose(dm.domain_integral(boundary, targets), pt.half_plane(-targets[:, 0]),
+                       rtol=0, atol=1e-12)
+
+
+def _per_segment_integral(boundary, r):
+    """(D7) with every piece's angle summed one by one (no telescoping): a second route."""
+    start, tangent, s0, s1 = dm._segment_table(boundary)
+    omega1, integral = dm._arc_at_infinity(boundary), 0.0
+    for j in range(len(start)):
+        d, ta, tb = dm._local(start, tangent, s0, s1, j, r[0], r[1])
+        angle, part = dm._segment_potential(d, ta, tb, dm._GL_X, dm._GL_W)
+        omega1 += angle
+        integral += part
+    return pt.P_INF * omega1 - integral
+
+
+def test_telescoped_angles_of_a_spiral_match_the_per_segment_sum():
+    """A boundary winding three times around the targets crosses their cut many times."""
+    theta = np.arange(0.0, 6.0 * math.pi, 0.2)
+    radius = 3.0 + theta / math.pi
+    spiral = np.c_[radius * np.cos(theta), radius * np.sin(theta)]
+    boundary = dm.Boundary(spiral, [-1.0, 0.0], [math.cos(theta[-1]), math.sin(theta[-1])])
+    targets = np.array([[0.1, 0.2], [0.0, 0.0], [-2.5, 0.01], [4.0, -0.3], [-6.2, 1e-12]])
+    values = dm.domain_integral(boundary, targets)
+    expected = [_per_segment_integral(boundary, r) for r in targets]
+    assert np.allclose(values, expected, rtol=0, atol=1e-12)

@@ -22,6 +22,11 @@ passed on the way are counted (``folds``): there the discrete problem has
 several solutions at one softness, and the one reported is the first
 reached from the rigid side.  A step of ``ds`` much longer than a fold can
 jump over it, so ``folds`` is a lower bound.
+
+:func:`solve_near` solves the same case at another resolution from a solution
+already found (the error-estimate solves): Newton at the target softness from
+that state, sampled on the new nodes, which lands on the same branch; the
+continuation from the rigid state only if that Newton fails.
 """
 
 import math
@@ -208,4 +213,33 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     solution.wall_time = time.perf_counter() - start
     solution.continuation_steps = steps
     solution.folds = folds
+    return solution
+
+
+def solve_near(problem, target_softness, other, z_other, deadline=None, progress=None):
+    """Solve at ``target_softness`` from the solution ``z_other`` of ``other``, the same
+    case at another resolution (:meth:`wetsim.coupled.CoupledProblem.sampled`).
+
+    One natural step at the target softness from the sampled state; if its
+    Newton does not converge, :func:`solve_with_continuation` from the rigid
+    state.  Returns the solution as :func:`solve_with_continuation` does (one
+    continuation step when the first Newton converged).
+    """
+    start = time.perf_counter()
+    problem.softness = target_softness
+    y = np.append(problem.sampled(other, z_other), math.log10(target_softness))
+    natural = np.zeros(len(y))
+    natural[-1] = 1.0
+    solution, y = corrector(problem, y, y, natural, 0.0, deadline)
+    if progress is not None:
+        progress(ContinuationStep(1, target_softness, target_softness, solution.iterations,
+                                  solution.residual, solution.converged,
+                                  time.perf_counter() - start))
+    if not solution.converged:
+        return solve_with_continuation(problem, target_softness, deadline=deadline,
+                                       progress=progress)
+    problem.softness = target_softness
+    solution.softness_reached = target_softness
+    solution.continuation_steps = 1
+    solution.wall_time = time.perf_counter() - start
     return solution

@@ -28,9 +28,9 @@ laplaceSVll, laplaceSLll), and the interaction with the distant liquid
 (dry) or vapour (wet), kept exact out to ``NEAR_FIELD_EXTENT``.  Vectorial
 transmission adds ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
 
-The Jacobian is exact for the DFT blocks (boundary-motion derivatives of
-:mod:`wetsim.domain`), local finite differences for the continuum stress
-and the normals, and a central difference for the far-ray angle.
+The Jacobian is exact for the DFT blocks and the far-ray angle
+(boundary-motion derivatives of :mod:`wetsim.domain`), local finite
+differences for the continuum stress and the normals.
 :mod:`wetsim.continuation` follows the solution from the rigid state.
 """
 
@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry
-from wetsim.domain import domain_gradient, domain_integral, vertex_derivatives
+from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
 from wetsim.elastic import influence_matrix
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
 from wetsim.potentials import beta as liquid_solid_ratio
@@ -71,11 +71,24 @@ LOCAL_STEP = 1e-7
 DEPTH_RULE = depth_rule(order=3, near_panels=6, cut_doublings=6)
 #: Solid nodes per block when the depth-line derivatives are contracted.
 DEPTH_CHUNK = 16
-#: Ray-angle column step, rad.
-RAY_STEP = 1e-6
 
 LEFT = np.array([-1.0, 0.0])
 RIGHT = np.array([1.0, 0.0])
+
+
+@dataclass(frozen=True)
+class Fields:
+    """The state of one ``z`` and the fields that the residual and the Jacobian share."""
+
+    angles: np.ndarray      # interface segment directions + far ray, rad
+    u: np.ndarray           # (N_s, 2) displacement, a
+    P: np.ndarray           # (N_s, 2) solid surface nodes, a
+    lv: np.ndarray          # interface nodes, a
+    liquid: object          # the liquid's Boundary
+    solid: object           # the solid's Boundary
+    r_L: np.ndarray         # interface residual I_L + beta I_S - 8/3
+    sigma: np.ndarray       # surface stress at the solid nodes, gamma/a
+    F: np.ndarray           # depth field (vectorial transmission), else None
 
 
 @dataclass
@@ -131,6 +144,7 @@ class CoupledProblem:
         self.laplace = ~self.dft
         self.laplace[[0, -1]] = False
         self.c_L, self.c_S, self.c_0 = self._field_coefficients()
+        self._fields = None     # (z, Fields) of the last state asked for
 
     # -- geometry --------------------------------------------------------
     def split(self, z):
@@ -196,9 +210,14 @@ class CoupledProblem:
 
         With vectorial transmission plus ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
         """
-        traction = -self.stress(P, liquid, solid)[:, None] * self.normals(P)
-        if self.transmission == "vectorial":
-            traction += self.vectorial_part(P, self.depth_field(P, liquid))
+        F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
+        return self._traction(P, self.stress(P, liquid, solid), F)
+
+    def _traction(self, P, sigma, F):
+        """:meth:`traction` from the stress ``sigma`` and (vectorial) the depth field ``F``."""
+        traction = -sigma[:, None] * self.normals(P)
+        if F is not None:
+            traction += self.vectorial_part(P, F)
         return traction
 
     def depth_field(self, P, liquid):
@@ -227,28 +246,44 @@ class CoupledProblem:
         lv, liquid = problem.liquid(angles)
         return angles, u, P, lv, liquid, problem.solid_boundary
 
-    def residual(self, z):
+    def fields(self, z):
+        """:meth:`state` of ``z`` with ``R_L``, the stress ``sigma`` and (vectorial) ``F``.
+
+        Kept for the last ``z``: Newton asks for the Jacobian at the state whose
+        residual it has just evaluated, and both need these fields.
+        """
+        if self._fields is not None and np.array_equal(self._fields[0], z):
+            return self._fields[1]
         angles, u, P, lv, liquid, solid = self.state(z)
         r_L = (domain_integral(liquid, lv) + self.beta * domain_integral(solid, lv)
                - FLAT_BOUNDARY_POTENTIAL)
-        t = self.traction(P, liquid, solid)
-        r_S = u.T.ravel() / self.softness - self.G @ t.T.ravel()
-        return np.concatenate([r_L, r_S])
+        sigma = self.stress(P, liquid, solid)
+        F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
+        fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F)
+        self._fields = (np.array(z, dtype=float), fields)
+        return fields
+
+    def residual(self, z):
+        f = self.fields(z)
+        t = self._traction(f.P, f.sigma, f.F)
+        r_S = f.u.T.ravel() / self.softness - self.G @ t.T.ravel()
+        return np.concatenate([f.r_L, r_S])
 
     def _point_derivatives(self, boundary, targets, vertex_to_point, target_points, n_points):
         """d I_D(targets) / d(all points), x and z parts, (M, n_points) each."""
         d_dx = np.zeros((len(targets), n_points))
         d_dz = np.zeros((len(targets), n_points))
-        d_dx[:, vertex_to_point], d_dz[:, vertex_to_point] = vertex_derivatives(boundary, targets)
-        gradient = domain_gradient(boundary, targets)
+        vx, vz = vertex_derivatives(boundary, targets)
+        d_dx[:, vertex_to_point], d_dz[:, vertex_to_point] = vx, vz
         rows = np.arange(len(targets))
-        d_dx[rows, target_points] += gradient[:, 0]
-        d_dz[rows, target_points] += gradient[:, 1]
+        d_dx[rows, target_points] -= vx.sum(axis=1)     # grad I_D = -sum of vertex derivatives
+        d_dz[rows, target_points] -= vz.sum(axis=1)
         return d_dx, d_dz
 
     def jacobian(self, z):
         """dR/dz: points (solid nodes, then interface nodes 1..N) first, then the chain rule."""
-        angles, u, P, lv, liquid, solid = self.state(z)
+        f = self.fields(z)
+        angles, P, lv, liquid, solid, sigma = f.angles, f.P, f.lv, f.liquid, f.solid, f.sigma
         ns, nl = self.n_solid, len(lv) - 1
         n_points = ns + nl
         liquid_points = np.concatenate([np.arange(self.c + 1), ns + np.arange(nl)])
@@ -265,7 +300,6 @@ class CoupledProblem:
         rows_z[:nl + 1] = Lz + self.beta * Sz
 
         # traction t = -sigma n: DFT part of sigma exact, local parts by differences
-        sigma = self.stress(P, liquid, solid)
         normal = self.normals(P)
         Lx, Lz = self._point_derivatives(liquid, P[field_points], liquid_points, field_points,
                                          n_points)
@@ -286,7 +320,7 @@ class CoupledProblem:
                 dt[comp, nodes, 0, nodes + offset] -= sigma[nodes] * dnx[comp][nodes]
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
-            self._vectorial_derivatives(P, self.depth_field(P, liquid), dt)
+            self._vectorial_derivatives(P, f.F, dt)
             self._depth_derivatives(P, liquid, liquid_points, dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[nl + 1:] = -self.G @ dt[:, 0]
@@ -306,11 +340,26 @@ class CoupledProblem:
             jac[:, self.n_angles:self.n_angles + ns] = solid_x
         jac[:, self.n_angles + ns:] = solid_z
         jac[nl + 1:, self.n_angles:] += np.eye(2 * ns) / self.softness
-        ahead, behind = z.copy(), z.copy()
-        ahead[self.n_angles - 1] += RAY_STEP
-        behind[self.n_angles - 1] -= RAY_STEP
-        jac[:, self.n_angles - 1] = (self.residual(ahead) - self.residual(behind)) / (2 * RAY_STEP)
+        jac[:, self.n_angles - 1] = self._ray_column(P, lv, liquid)
         return jac
+
+    def _ray_column(self, P, lv, liquid):
+        """dR/d(far-ray angle), exact: the ray turns the liquid's outgoing ray only
+        (:func:`wetsim.domain.ray_turn_derivative`), which moves ``I_L`` at the interface
+        nodes, the DFT stress and (vectorial) ``F``; ``t`` is linear in both."""
+        dsigma = np.zeros(self.n_solid)
+        dsigma[self.field] = self.c_L * ray_turn_derivative(liquid, P[self.field])
+        dF = None
+        if self.transmission == "vectorial":
+            dF = np.zeros(self.n_solid)
+            _, normals = surface_frames(P)
+            dF[self.depth] = depth_integral(self.theta_Y, liquid, P[self.depth],
+                                            normals[self.depth], DEPTH_RULE,
+                                            potential=ray_turn_derivative)
+        dt = -dsigma[:, None] * self.normals(P)
+        if dF is not None:
+            dt += self.vectorial_part(P, dF)
+        return np.concatenate([ray_turn_derivative(liquid, lv), -self.G @ dt.T.ravel()])
 
     def _local_stress_derivatives(self, P, dsig_x, dsig_z):
         """Continuum stress: d(tension kappa_j)/d(P_{j-1}, P_j, P_{j+1}) by central differences."""
@@ -381,7 +430,8 @@ class CoupledProblem:
                 "cqv,q->cv", vx.reshape(shape), weights)
             dF[chunk[:, None], 1, liquid_points[None, :]] = -self.beta * np.einsum(
                 "cqv,q->cv", vz.reshape(shape), weights)
-            gradient = domain_gradient(liquid, targets).reshape(len(chunk), len(depths), 2)
+            gradient = -np.stack([vx.sum(axis=1), vz.sum(axis=1)], axis=1).reshape(
+                len(chunk), len(depths), 2)     # grad I_L = -sum of vertex derivatives
             dF[chunk, :, chunk] += -self.beta * np.einsum("cqk,q->ck", gradient, weights)
             normal_pull[chunk] = self.beta * np.einsum("cqk,q->ck", gradient, weights * depths)
         for owner, coord, change in self._coloured_changes(
@@ -424,6 +474,34 @@ class CoupledProblem:
         return float(np.max(np.abs(np.diff(u, axis=0)) / np.diff(self.x)[:, None]))
 
     # -- initial state ----------------------------------------------------
+    def sampled(self, other, z):
+        """The state of this problem nearest to the state ``z`` of ``other``, the same case
+        at another resolution (a starting guess for Newton).
+
+        The interface is sampled at this problem's arclengths from the contact line
+        (linearly between ``other``'s nodes, along its far ray beyond them) and the
+        displacement linearly at this problem's solid nodes.
+        """
+        angles, u = other.split(z)
+        lv = other.nodes_of(z)
+        s_other = np.concatenate([[0.0], np.cumsum(other.lv_steps)])
+        s = np.concatenate([[0.0], np.cumsum(self.lv_steps)])
+        beyond = np.maximum(s - s_other[-1], 0.0)
+        ray = geometry.direction(angles[-1])
+        points = np.column_stack([np.interp(s, s_other, lv[:, k]) + beyond * ray[k]
+                                  for k in range(2)])
+        chords = np.diff(points, axis=0)
+        near = np.interp(0.5 * (s[1:] + s[:-1]), 0.5 * (s_other[1:] + s_other[:-1]), angles[:-1])
+        turn = np.arctan2(*chords.T[::-1]) - near
+        segments = near + (turn + math.pi) % (2 * math.pi) - math.pi
+        u_here = np.column_stack([np.interp(self.x, other.x, u[:, k]) for k in range(2)])
+        return self.join(np.append(segments, angles[-1]), u_here)
+
+    def nodes_of(self, z):
+        """Interface nodes of state ``z``, from the contact line."""
+        angles, u = self.split(z)
+        return self.interface(self.surface(u)).nodes(angles)
+
     def rigid_start(self):
         """Initial state: the equilibrium interface on the undeformed solid, u = 0."""
         u = np.zeros((self.n_solid, 2))

@@ -47,12 +47,15 @@ split ``t`` at the unit circle, ``|t| = t1 = sqrt(1 - d^2)``.
 
   with no Lorentzian and no ``Omega_D`` left: the result is continuous in
   ``r`` across the boundary and exact at vertices (the corner angle is
-  implicit), with no tolerance on "being on the boundary".
+  implicit), with no tolerance on "being on the boundary".  The angles of a
+  run of consecutive edges farther than a from the target telescope
+  (:func:`_integral_at`): two arctangents per run, not one per edge.
 
 Derivatives (``f`` is bounded, so ``I_D`` is C^1 across the boundary):
 ``grad_r I_D = -oint f(rho) n' ds'`` and, for an outward boundary
 displacement ``delta_n(s)`` at fixed ``r``, ``delta I_D = oint f(rho)
-delta_n ds'``.
+delta_n ds'``; turning the outgoing ray about its vertex is the displacement
+``-s dphi`` (:func:`ray_turn_derivative`, docs/theory.md (D9a)).
 """
 
 import math
@@ -251,6 +254,17 @@ def _inner_moments(d, t1, na, nb, gl_x, gl_w):
 
 
 @jit
+def _outer_integral(d, t1, ta, tb):
+    """``d/2 int rho^-5 dt`` over the outer pieces of ``[ta, tb]`` (``|t| >= t1``, cut at 0)."""
+    integral = 0.0
+    if ta < -t1:
+        integral += 0.5 * d * _moment5(d, ta, min(tb, -t1))
+    if tb > t1:
+        integral += 0.5 * d * _moment5(d, max(ta, t1), tb)
+    return integral
+
+
+@jit
 def _segment_potential(d, ta, tb, gl_x, gl_w):
     """Segment part of ``I_D``: ``(angle of outer pieces, boundary integral)``.
 
@@ -259,15 +273,11 @@ def _segment_potential(d, ta, tb, gl_x, gl_w):
     """
     t1 = _inner_radius(d)
     angle = 0.0
-    integral = 0.0
     if ta < -t1:
-        q = min(tb, -t1)
-        angle += _sweep(d, ta, q)
-        integral += 0.5 * d * _moment5(d, ta, q)
+        angle += _sweep(d, ta, min(tb, -t1))
     if tb > t1:
-        p = max(ta, t1)
-        angle += _sweep(d, p, tb)
-        integral += 0.5 * d * _moment5(d, p, tb)
+        angle += _sweep(d, max(ta, t1), tb)
+    integral = _outer_integral(d, t1, ta, tb)
     na = max(ta, -t1)
     nb = min(tb, t1)
     if na < nb:
@@ -276,11 +286,33 @@ def _segment_potential(d, ta, tb, gl_x, gl_w):
 
 
 @jit
+def _polar_angle(x, z):
+    """``atan2(z, x)`` in (-pi, pi], pi on the negative x axis whatever the sign of zero."""
+    if z == 0.0 and x < 0.0:
+        return math.pi
+    return math.atan2(z, x)
+
+
+@jit
+def _cut_crossing(ax, az, bx, bz):
+    """Jump of :func:`_polar_angle` along the straight piece from ``a`` to ``b`` (not
+    through the origin), in turns: +1 when it crosses the negative x axis
+    counter-clockwise, -1 clockwise, else 0 (``z = 0`` counts as ``z > 0``)."""
+    cross = ax * bz - az * bx
+    if az >= 0.0 and bz < 0.0 and cross > 0.0:
+        return 1
+    if az < 0.0 and bz >= 0.0 and cross < 0.0:
+        return -1
+    return 0
+
+
+@jit
 def _segment_f_moments(d, ta, tb, gl_x, gl_w, with_t):
     """``(int f dt, int f t dt)`` over ``[ta, tb]``; the second only if ``with_t``.
 
     Outer pieces in closed form (``f = 3/(2 rho^5)``), the inner piece by
-    Gauss-Legendre.  ``with_t`` must be False on rays (infinite moment).
+    Gauss-Legendre.  ``with_t`` must be False on the incoming ray (its ``t``
+    runs to ``-inf``, where :func:`_moment5_t` is not written for it).
     """
     t1 = _inner_radius(d)
     m0 = 0.0
@@ -306,11 +338,35 @@ def _segment_f_moments(d, ta, tb, gl_x, gl_w, with_t):
 
 @jit
 def _integral_at(start, tangent, s0, s1, arc, rx, rz, gl_x, gl_w):
-    """``I_D`` at one target (module docstring formula)."""
+    """``I_D`` at one target (module docstring formula).
+
+    Edges with no inner piece (farther than a from the target) need no angle
+    each: the angle of a run of consecutive such edges telescopes to the polar
+    angle of its last vertex minus that of its first, plus 2 pi for every
+    counter-clockwise crossing of the negative x axis seen from the target
+    (minus 2 pi for a clockwise one), since no straight piece subtends pi.
+    """
+    n = start.shape[0]
     omega1 = arc
     integral = 0.0
-    for j in range(start.shape[0]):
+    run = -1            # first vertex (row of start) of the open run of far edges
+    turns = 0
+    for j in range(n):
         d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
+        t1 = _inner_radius(d)
+        if 0 < j < n - 1 and not (t1 > 0.0 and ta < t1 and tb > -t1):
+            if run < 0:
+                run = j
+                turns = 0
+            turns += _cut_crossing(start[j, 0] - rx, start[j, 1] - rz,
+                                   start[j + 1, 0] - rx, start[j + 1, 1] - rz)
+            integral += _outer_integral(d, t1, ta, tb)
+            continue
+        if run >= 0:   # the run ends at this segment's start vertex
+            omega1 += (_polar_angle(start[j, 0] - rx, start[j, 1] - rz)
+                       - _polar_angle(start[run, 0] - rx, start[run, 1] - rz)
+                       + 2.0 * math.pi * turns)
+            run = -1
         angle, part = _segment_potential(d, ta, tb, gl_x, gl_w)
         omega1 += angle
         integral += part
@@ -387,6 +443,17 @@ def _vertex_derivative_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
                 dx[m, j] += nx * w_end
                 dz[m, j] += nz * w_end
     return dx, dz
+
+
+@jit_parallel
+def _ray_turn_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
+    out = np.empty(targets.shape[0])
+    last = start.shape[0] - 1
+    for m in numba.prange(targets.shape[0]):
+        d, ta, tb = _local(start, tangent, s0, s1, last, targets[m, 0], targets[m, 1])
+        m0, m1 = _segment_f_moments(d, ta, tb, gl_x, gl_w, True)
+        out[m] = ta * m0 - m1
+    return out
 
 
 @jit_parallel
@@ -499,6 +566,19 @@ def vertex_derivatives(boundary, targets):
     """
     start, tangent, s0, s1 = _segment_table(boundary)
     return _vertex_derivative_kernel(start, tangent, s0, s1, _as_targets(targets), _GL_X, _GL_W)
+
+
+def ray_turn_derivative(boundary, targets):
+    """``dI_D/dphi`` at ``targets`` (M,) when the outgoing ray turns counter-clockwise by
+    ``phi`` about its vertex, targets and everything else fixed.
+
+    The ray's point at distance ``s`` moves by ``s dphi`` to the left of the
+    traversal, an outward normal displacement ``-s dphi``, so
+    ``dI_D/dphi = -int_0^inf f(rho) s ds``; with ``t = t_start + s`` on the ray
+    that is ``t_start int f dt - int f t dt`` (both finite: ``f ~ rho^-5``).
+    """
+    start, tangent, s0, s1 = _segment_table(boundary)
+    return _ray_turn_kernel(start, tangent, s0, s1, _as_targets(targets), _GL_X, _GL_W)
 
 
 def comoving_derivative(boundary):

@@ -16,8 +16,8 @@ angle.  The unknowns are the directions of the segments and of the ray;
 the equations are collocated at the nodes, the contact line included,
 where the corner angles of the domains enter exactly through the boundary
 form of :mod:`wetsim.domain`.  Newton's method with the exact Jacobian
-(boundary-motion derivatives of :mod:`wetsim.domain`; the ray column by a
-central difference) and a backtracking line search.
+(boundary-motion derivatives of :mod:`wetsim.domain`, the ray column
+included) and a backtracking line search.
 
 The solid enters only through its shape (:class:`SolidShape`): this
 module is the capillary effect "DFT on a given solid", reused by the
@@ -31,16 +31,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry
-from wetsim.domain import Boundary, domain_gradient, domain_integral, vertex_derivatives
+from wetsim.domain import (Boundary, domain_gradient, domain_integral, ray_turn_derivative,
+                           vertex_derivatives)
 from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
 
 #: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
 FLAT_BOUNDARY_POTENTIAL = 8.0 / 3.0
-
-#: Central-difference step of the ray-angle column of the Jacobian, rad.
-RAY_STEP = 1e-6
-
 
 @dataclass(frozen=True, eq=False)
 class SolidShape:
@@ -139,12 +136,18 @@ class LiquidInterface:
                 - FLAT_BOUNDARY_POTENTIAL + self.dp)
 
     def jacobian(self, angles):
-        """d residual / d angles: exact for the segments, central difference for the ray."""
+        """d residual / d angles, exact (:mod:`wetsim.domain` boundary-motion derivatives).
+
+        The gradient of ``I_L`` at the nodes is minus the sum of its vertex
+        derivatives (a translation of the whole boundary), the ray column
+        :func:`wetsim.domain.ray_turn_derivative`.
+        """
         lv, liquid = self.liquid(angles)
         d_dx, d_dz = vertex_derivatives(liquid, lv)
+        moving = (-np.column_stack([d_dx.sum(axis=1), d_dz.sum(axis=1)])
+                  + self.beta * domain_gradient(self.solid_boundary, lv))
         first = len(self.solid.wet) - 1          # column of lv[0] among the liquid's vertices
         d_dx, d_dz = d_dx[:, first:], d_dz[:, first:]
-        moving = domain_gradient(liquid, lv) + self.beta * domain_gradient(self.solid_boundary, lv)
         diagonal = np.arange(len(lv))
         d_dx[diagonal, diagonal] += moving[:, 0]
         d_dz[diagonal, diagonal] += moving[:, 1]
@@ -155,10 +158,7 @@ class LiquidInterface:
         jac = np.empty((len(lv), len(angles)))
         jac[:, :-1] = self.steps * (-np.sin(segment_angles) * tail_x
                                     + np.cos(segment_angles) * tail_z)
-        ahead, behind = angles.copy(), angles.copy()
-        ahead[-1] += RAY_STEP
-        behind[-1] -= RAY_STEP
-        jac[:, -1] = (self.residual(ahead) - self.residual(behind)) / (2 * RAY_STEP)
+        jac[:, -1] = ray_turn_derivative(liquid, lv)
         return jac
 
     def straight(self, theta_L):

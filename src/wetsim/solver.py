@@ -18,7 +18,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from wetsim import geometry, wedge
-from wetsim.continuation import solve_with_continuation
+from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
@@ -207,7 +207,8 @@ def solve_dft_elastic(case, deadline=None, progress=None):
 
     The error estimates of theta_L, theta_S and the ridge height compare
     with solves at 2 and 4 times the spacing (skipped when the first one
-    failed).  ``progress(label, step)``, if given, hears of every step of
+    failed), each by Newton from the solution sampled on its nodes
+    (:func:`wetsim.continuation.solve_near`).  ``progress(label, step)``, if given, hears of every step of
     each continuation (:class:`wetsim.continuation.ContinuationStep`), with
     ``label`` one of :data:`SOLVES`.
     """
@@ -228,10 +229,12 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         return CaseResult(case, values, converged=False, residual=solution.residual,
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
+    near = (problem, problem.join(solution.angles, solution.u))
     coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress,
-                                      SOLVES[1])
+                                      SOLVES[1], near)
     coarser_resolution = _coarser(case.resolution)
-    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2])
+    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2],
+                                         near)
                                 if coarser_resolution else (None, None))
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
@@ -280,11 +283,17 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                       profiles=profiles, status=status, reason=reason, warning=warning)
 
 
-def _coupled(case, resolution, deadline, progress, label):
+def _coupled(case, resolution, deadline, progress, label, near=None):
+    """``(problem, solution)`` of ``case`` at ``resolution``: by continuation from the rigid
+    state, or, given ``near = (problem, z)`` (its solution at another resolution), by
+    Newton from that state (:func:`wetsim.continuation.solve_near`)."""
     problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
                              resolution, transmission=case.transmission,
                              horizontal_displacement=case.substrate.horizontal_displacement)
     report = None if progress is None else (lambda step: progress(label, step))
+    if near is not None:
+        return problem, solve_near(problem, case.softness, *near, deadline=deadline,
+                                   progress=report)
     return problem, solve_with_continuation(problem, case.softness, deadline=deadline,
                                             progress=report)
 
