@@ -42,7 +42,8 @@ import numpy as np
 from wetsim import geometry
 from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
 from wetsim.elastic import influence_matrix
-from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape
+from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape,
+                              sampled_angles)
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
 from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
@@ -476,31 +477,12 @@ class CoupledProblem:
     # -- initial state ----------------------------------------------------
     def sampled(self, other, z):
         """The state of this problem nearest to the state ``z`` of ``other``, the same case
-        at another resolution (a starting guess for Newton).
-
-        The interface is sampled at this problem's arclengths from the contact line
-        (linearly between ``other``'s nodes, along its far ray beyond them) and the
-        displacement linearly at this problem's solid nodes.
-        """
+        at another resolution (a starting guess for Newton): the interface resampled at
+        this problem's arclengths (:func:`wetsim.interface.sampled_angles`), the
+        displacement linearly at its solid nodes."""
         angles, u = other.split(z)
-        lv = other.nodes_of(z)
-        s_other = np.concatenate([[0.0], np.cumsum(other.lv_steps)])
-        s = np.concatenate([[0.0], np.cumsum(self.lv_steps)])
-        beyond = np.maximum(s - s_other[-1], 0.0)
-        ray = geometry.direction(angles[-1])
-        points = np.column_stack([np.interp(s, s_other, lv[:, k]) + beyond * ray[k]
-                                  for k in range(2)])
-        chords = np.diff(points, axis=0)
-        near = np.interp(0.5 * (s[1:] + s[:-1]), 0.5 * (s_other[1:] + s_other[:-1]), angles[:-1])
-        turn = np.arctan2(*chords.T[::-1]) - near
-        segments = near + (turn + math.pi) % (2 * math.pi) - math.pi
         u_here = np.column_stack([np.interp(self.x, other.x, u[:, k]) for k in range(2)])
-        return self.join(np.append(segments, angles[-1]), u_here)
-
-    def nodes_of(self, z):
-        """Interface nodes of state ``z``, from the contact line."""
-        angles, u = self.split(z)
-        return self.interface(self.surface(u)).nodes(angles)
+        return self.join(sampled_angles(angles, other.lv_steps, self.lv_steps), u_here)
 
     def rigid_start(self):
         """Initial state: the equilibrium interface on the undeformed solid, u = 0."""

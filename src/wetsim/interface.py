@@ -85,6 +85,28 @@ class SolidShape:
         return geometry.angle_of(first)
 
 
+def sampled_angles(angles, steps, new_steps):
+    """Directions (segments, then the far ray) of the interface ``angles`` on arclength
+    ``steps``, resampled on ``new_steps`` (a starting guess at another resolution).
+
+    The nodes are sampled at the new arclengths from the contact line, linearly
+    between the old nodes and along the far ray beyond them; each new direction
+    is taken on the branch of the old one nearest to it.
+    """
+    s = np.concatenate([[0.0], np.cumsum(steps)])
+    s_new = np.concatenate([[0.0], np.cumsum(new_steps)])
+    nodes = np.concatenate([np.zeros((1, 2)), np.cumsum(
+        steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])]), axis=0)])
+    beyond = np.maximum(s_new - s[-1], 0.0)
+    ray = geometry.direction(angles[-1])
+    points = np.column_stack([np.interp(s_new, s, nodes[:, k]) + beyond * ray[k]
+                              for k in range(2)])
+    chords = np.diff(points, axis=0)
+    near = np.interp(0.5 * (s_new[1:] + s_new[:-1]), 0.5 * (s[1:] + s[:-1]), angles[:-1])
+    turn = np.arctan2(chords[:, 1], chords[:, 0]) - near
+    return np.append(near + (turn + math.pi) % (2 * math.pi) - math.pi, angles[-1])
+
+
 @dataclass
 class InterfaceSolution:
     """Equilibrium interface: nodes from the contact line, far-ray direction, diagnostics."""
@@ -98,6 +120,7 @@ class InterfaceSolution:
     wall_time: float
     residual_history: list = field(default_factory=list)
     stop: str = "converged"        # why Newton stopped (wetsim.status.STATUSES)
+    angles: np.ndarray = None      # the unknowns: segment directions, then the far ray, rad
 
     @property
     def far_angle(self):
@@ -178,4 +201,4 @@ class LiquidInterface:
         theta_micro = (self.solid.wet_angle() - angles[0]) % (2 * math.pi)
         return InterfaceSolution(lv, geometry.direction(angles[-1]), theta_micro, norm,
                                  iterations, stop == "converged",
-                                 time.perf_counter() - start, history, stop)
+                                 time.perf_counter() - start, history, stop, angles)

@@ -9,19 +9,20 @@ its results are NaN (never a value that looks solved).  A case that leaves
 linear elasticity (largest |du/dx| above 1) carries a ``warning``.
 """
 
+import functools
 import math
 import time
 import traceback
 from dataclasses import dataclass, field
 
 import numpy as np
-from threadpoolctl import threadpool_limits
+from threadpoolctl import ThreadpoolController
 
 from wetsim import geometry, wedge
 from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
-from wetsim.interface import LiquidInterface, SolidShape
+from wetsim.interface import LiquidInterface, SolidShape, sampled_angles
 from wetsim.scene import Case
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.stress import surface_force
@@ -99,11 +100,16 @@ def solve_analytic(case):
                       wall_time=time.perf_counter() - start, resolution=resolution)
 
 
-def _rigid_interface(case, resolution, deadline):
+def _rigid_interface(case, resolution, deadline, near=None):
+    """``(solid, solution)``: Newton from a straight interface at eq. 3's angle, or, given
+    ``near = (problem, solution)`` at another resolution, from that solution resampled."""
     solid = SolidShape.wedge(case.substrate_angle)
     problem = LiquidInterface(case.theta_Y, solid, resolution)
-    guess = float(wedge.liquid_angle(case.substrate_angle, case.theta_Y))
-    return solid, problem.solve(problem.straight(guess), deadline)
+    if near is None:
+        start = problem.straight(float(wedge.liquid_angle(case.substrate_angle, case.theta_Y)))
+    else:
+        start = sampled_angles(near[1].angles, near[0].steps, problem.steps)
+    return problem, problem.solve(start, deadline)
 
 
 def _richardson_error(value, coarse_value, coarser_value):
@@ -159,15 +165,17 @@ def solve_dft_rigid(case, deadline=None):
     """Sharp-kink DFT interface on a rigid wedge (wetsim.interface).
 
     Angles are measured on chords of arclength ``measure_distance``; the
-    discretisation error of theta_L is estimated by Richardson from a
-    second solve at twice the spacing (order :data:`DFT_ORDER`).
+    discretisation error of theta_L is estimated by Richardson from solves at
+    2 and 4 times the spacing, each from the solution resampled on its nodes.
     """
     start = time.perf_counter()
     resolution = case.resolution
-    solid, interface = _rigid_interface(case, resolution, deadline)
-    _, coarse = _rigid_interface(case, resolution.refined(0.5), deadline)
+    problem, interface = _rigid_interface(case, resolution, deadline)
+    solid, near = problem.solid, (problem, interface)
+    _, coarse = _rigid_interface(case, resolution.refined(0.5), deadline, near)
     coarser_resolution = _coarser(resolution)
-    coarser = coarser_resolution and _rigid_interface(case, coarser_resolution, deadline)[1]
+    coarser = coarser_resolution and _rigid_interface(case, coarser_resolution, deadline,
+                                                      near)[1]
     ell = case.measure_distance
 
     def liquid_angle(result):
@@ -305,6 +313,12 @@ def solve_dft(case, deadline=None, progress=None):
     return solve_dft_elastic(case, deadline, progress)
 
 
+@functools.cache
+def _blas_controller():
+    """The process's thread pools, found once (a search of the loaded libraries, ~5 ms)."""
+    return ThreadpoolController()
+
+
 def solve_case(case, time_limit=None, progress=None):
     """Solve ``case`` (a validated :class:`wetsim.scene.Case`), never raising.
 
@@ -318,7 +332,7 @@ def solve_case(case, time_limit=None, progress=None):
     try:
         if case.model == "analytic":
             return solve_analytic(case)
-        with threadpool_limits(limits=BLAS_THREADS, user_api="blas"):
+        with _blas_controller().limit(limits=BLAS_THREADS, user_api="blas"):
             return solve_dft(case, None if time_limit is None else start + time_limit, progress)
     except Exception as error:   # noqa: BLE001 (any failure of the numerics is reported)
         angles = dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan)
