@@ -3,10 +3,13 @@
     python benchmarks/bench_release.py --release-src /tmp/old/src [--repeats 3]
 
 ``--release-src`` is the ``src`` folder of a checkout of the release (for instance
-``git worktree add /tmp/old v0.3.0``).  Each case is solved by ``solve_case`` in a
+``git worktree add /tmp/old v0.3.0``).  Each case is solved by ``solve_case`` twice in a
 child process per version, the versions alternating, after one untimed warm-up
-solve per version (numba's cache); the child reports the solve's wall time and the
-angles, so both the speed ratio and the change of the results are measured.
+child per version (numba's disk cache).  The child reports the wall time of both
+solves (the first includes loading the compiled kernels from the cache, as in a
+pipeline job; the second is the solve alone, which the ratio and the targets use),
+the angles and their error estimates, so both the speed ratio and the change of
+the results are measured.
 Writes ``results/benchmarks/release.{json,md}`` with the machine, the versions and the
 load.
 """
@@ -39,17 +42,24 @@ CASES = {
                                       ("vectorial", 1000.0))},
 }
 
+#: The targets of issue 11 (s per case at the default resolution, on 2 cores).
+TARGETS = dict(zip(CASES, (0.1, 1.0, 1.5, 4.0)))
+
 CHILD = """
 import json, sys, time
 from wetsim.scene import case_from_mapping
 from wetsim.solver import solve_case
 import wetsim
 case = case_from_mapping(json.loads(sys.argv[1]))
-start = time.perf_counter()
-result = solve_case(case)
-seconds = time.perf_counter() - start
-print(json.dumps({"version": wetsim.__version__, "seconds": seconds, "status": result.status,
-                  "theta_L": result.values["theta_L"], "theta_S": result.values["theta_S"]}))
+times = []
+for _ in range(2):
+    start = time.perf_counter()
+    result = solve_case(case)
+    times.append(time.perf_counter() - start)
+print(json.dumps({"version": wetsim.__version__, "first_seconds": times[0], "seconds": times[1],
+                  "status": result.status,
+                  **{name: result.values.get(name, float("nan")) for name in
+                     ("theta_L", "theta_S", "theta_L_error", "theta_S_error")}}))
 """
 
 
@@ -79,9 +89,12 @@ def main():
         old, new = samples["release"], samples["this tree"]
         row = {"case": name, "release_version": old[0]["version"],
                "release_s": [r["seconds"] for r in old], "this_s": [r["seconds"] for r in new],
+               "release_first_s": [r["first_seconds"] for r in old],
+               "this_first_s": [r["first_seconds"] for r in new],
                "status": sorted({r["status"] for r in old + new}),
-               "delta_theta_L": new[0]["theta_L"] - old[0]["theta_L"],
-               "delta_theta_S": new[0]["theta_S"] - old[0]["theta_S"]}
+               **{f"delta_{name}": new[0][name] - old[0][name] for name in
+                  ("theta_L", "theta_S", "theta_L_error", "theta_S_error")},
+               "target_s": TARGETS[name]}
         row["ratio"] = statistics.median(row["release_s"]) / statistics.median(row["this_s"])
         rows.append(row)
         print(name, f"{row['ratio']:.2f}x", row["release_s"], row["this_s"], flush=True)
@@ -100,11 +113,19 @@ def main():
              f"{args.release_src}.", ""]
     lines += busy_lines(busy_before, busy_after)
     lines += markdown_table(
-        ["case", "release (s)", "this tree (s)", "speed-up (medians)",
-         "change of theta_L, theta_S (rad)", "status"],
+        ["case", "release (s)", "this tree (s)", "speed-up (medians)", "target (s)",
+         "first solve in a new process: release, this tree (s, medians)",
+         "change of theta_L, theta_S (rad)", "change of their error estimates (rad)",
+         "status"],
         [[r["case"], ", ".join(f"{x:.2f}" for x in r["release_s"]),
           ", ".join(f"{x:.2f}" for x in r["this_s"]), f"{r['ratio']:.2f}x",
-          f"{r['delta_theta_L']:.1e}, {r['delta_theta_S']:.1e}", ", ".join(r["status"])]
+          f"{r['target_s']:g} " + ("met" if statistics.median(r["this_s"]) <= r["target_s"]
+                                    else "missed"),
+          f"{statistics.median(r['release_first_s']):.2f}, "
+          f"{statistics.median(r['this_first_s']):.2f}",
+          f"{r['delta_theta_L']:.1e}, {r['delta_theta_S']:.1e}",
+          f"{r['delta_theta_L_error']:.1e}, {r['delta_theta_S_error']:.1e}",
+          ", ".join(r["status"])]
          for r in rows])
     (OUT / "release.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
