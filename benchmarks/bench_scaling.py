@@ -57,6 +57,7 @@ import numpy as np  # noqa: E402
 from scipy.linalg import lu_factor  # noqa: E402
 
 from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
+from numpy_reference import uncached  # noqa: E402
 from tracing import Tracer  # noqa: E402
 
 from wetsim import newton  # noqa: E402
@@ -160,7 +161,7 @@ def coupled_setup(resolution, solve_samples):
         lu_factor(fresh, check_finite=False)
         return time.perf_counter() - w, time.process_time() - c
 
-    calls = {"residual": lambda: problem.residual(z), "jacobian": lambda: problem.jacobian(z),
+    calls = {"residual": uncached(problem, z), "jacobian": lambda: problem.jacobian(z),
              "lu": lambda: lu_factor(matrix, check_finite=False),
              "lu_after_jacobian": lu_after_jacobian}
     return out, calls

@@ -336,6 +336,19 @@ def coupled_residual(problem, z):
 COUPLED_AGREEMENT_TOL = 1e-12
 
 
+def uncached(problem, z):
+    """``problem.residual`` at ``z`` computed in full at every call: the calls alternate
+    between ``z`` and ``z`` moved by one ulp, since the problem keeps the fields of the
+    last state it saw (``CoupledProblem.fields``)."""
+    states = [z, np.nextafter(z, np.inf)]
+    calls = []
+
+    def call():
+        calls.append(None)
+        return problem.residual(states[len(calls) % 2])
+    return call
+
+
 def _coupled_states(resolution):
     """Problems (normal, vectorial) and the states to check them at: the rigid start, the
     converged normal-transmission state at softness 10 and that state perturbed."""
@@ -423,7 +436,7 @@ def coupled_main(argv=None):
         if not worst <= COUPLED_AGREEMENT_TOL:
             raise AssertionError(f"{transmission}: numpy reference and numba residual differ by "
                                  f"{worst:.3e} (relative) > {COUPLED_AGREEMENT_TOL:g}: {agreement}")
-        numba_call = lambda p=problem: p.residual(z)  # noqa: E731
+        numba_call = uncached(problem, z)
         numpy_call = lambda p=problem: coupled_residual(p, z)  # noqa: E731
         calls = {"numba": (numba_call, batch_size(numba_call)),
                  "numpy": (numpy_call, batch_size(numpy_call))}

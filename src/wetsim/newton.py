@@ -1,9 +1,45 @@
 """Damped Newton iteration shared by the DFT solvers."""
 
 import time
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
+
+
+@dataclass
+class BroydenInverse:
+    """An approximate inverse Jacobian: LU factors of a Jacobian ``J_0`` with Broyden's
+    ("good") rank-one updates.
+
+    After a step ``s`` that changed the residual by ``y`` the inverse ``H`` becomes
+    ``H + (s - H y)(H^T s)^T / (s . H y)``, the least change of the Jacobian that maps
+    ``s`` to ``y`` (Broyden 1965; Kelley 1995, section 7.3).  ``H`` is kept as
+    ``H_0 + sum_k p_k b_k^T`` with ``H_0 = J_0^-1`` in LU form, so applying it or its
+    transpose costs one triangular solve and two dot products per update.
+    """
+
+    factors: tuple
+    updates: list = field(default_factory=list)     # pairs (p_k, b_k)
+
+    def apply(self, v):
+        out = lu_solve(self.factors, v, check_finite=False)
+        for p, b in self.updates:
+            out += p * (b @ v)
+        return out
+
+    def apply_transposed(self, v):
+        out = lu_solve(self.factors, v, trans=1, check_finite=False)
+        for p, b in self.updates:
+            out += b * (p @ v)
+        return out
+
+    def update(self, s, y):
+        """Take the step ``s`` and its change of residual ``y`` into account."""
+        h_y = self.apply(y)
+        denominator = s @ h_y
+        if denominator != 0.0 and np.isfinite(denominator):
+            self.updates.append(((s - h_y) / denominator, self.apply_transposed(s)))
 
 
 def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=False,
@@ -13,8 +49,9 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
     * Backtracking on the 2-norm of the residual (halving to 1/1000).
     * ``step_limit = (n, largest)``: the first ``n`` unknowns (angles, rad)
       move by at most ``largest`` per step.
-    * ``reuse``: keep the LU factors of a Jacobian (chord steps) while they
-      reduce the residual at least fourfold per step, then refresh them.
+    * ``reuse``: keep the LU factors of a Jacobian, improved by Broyden's
+      updates after every step (:class:`BroydenInverse`), while they reduce
+      the residual at least fourfold per step, then refresh them.
     * ``stagnation``: give up when the max-norm has not halved over that
       many iterations.
     * ``deadline``: a ``time.perf_counter()`` value after which it stops.
@@ -29,7 +66,7 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
     norm = np.max(np.abs(r))
     history = [norm]
     iterations = 0
-    factors = None
+    inverse = None                       # BroydenInverse of the last Jacobian
     n_limited, largest = step_limit
     stop = None                          # why the iteration ended, once it has
     while norm > tolerance and stop is None:
@@ -40,14 +77,14 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
             stop = "time_limit"
             break
         iterations += 1
-        fresh = factors is None
+        fresh = inverse is None
         if fresh:
             matrix = jacobian(z)
             if not np.all(np.isfinite(matrix)):
                 stop = "non_finite"      # reported as not converged, never as a result
                 break
-            factors = lu_factor(matrix, check_finite=False)
-        step = lu_solve(factors, -r, check_finite=False)
+            inverse = BroydenInverse(lu_factor(matrix, check_finite=False))
+        step = -inverse.apply(r)
         if not np.all(np.isfinite(step)):
             stop = "singular_jacobian"
             break
@@ -69,10 +106,12 @@ def newton(residual, jacobian, z0, tolerance, max_iterations, step_limit, reuse=
             stop = "non_finite"          # no finite state along the step: keep z
             break
         if not reuse:
-            factors = None
+            inverse = None
         elif not fresh and trial_merit > 0.25 * merit:
-            factors = None           # a stale Jacobian: refresh it and retry from z
+            inverse = None           # a stale Jacobian: refresh it and retry from z
             continue
+        else:
+            inverse.update(trial - z, trial_r - r)
         z, r = trial, trial_r
         norm = np.max(np.abs(r))
         history.append(norm)
