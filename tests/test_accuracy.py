@@ -28,6 +28,19 @@ def test_richardson_estimate_is_within_3x_of_the_young_error(theta_Y, preset):
     assert 1 / 3 < result.values["theta_L_error"] / true_error < 3
 
 
+def test_a_ratio_whose_fourth_power_leaves_its_range_is_estimated_at_order_2():
+    """growth_ratio 1.48 (the coarsest rung of the accuracy ladders): the solve at four
+    times the spacing would need 1.48^4 = 4.8 > 4, so the estimate takes order 2 from the
+    solves at h and 2h (it failed the whole case before)."""
+    result = solve_case(case_from_mapping({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+                                           "substrate": {"kind": "rigid"},
+                                           "resolution": {"growth_ratio": 1.48}}))
+    assert result.status == "converged"
+    assert result.values["theta_L_order"] == 2.0
+    true_error = abs(result.values["theta_L"] - 0.96)
+    assert 1 / 3 < result.values["theta_L_error"] / true_error < 3
+
+
 def test_coupled_estimates_of_theta_L_and_theta_S_are_within_3x_of_the_true_error():
     """The error of a solve at twice the default spacing against the extrapolation of the
     default and accurate solves (independent solves of one refinement family); the fast

@@ -109,7 +109,7 @@ def test_solve_reproduces_young_from_the_numerics(tmp_path):
     ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid}\nresolution: ultra\n",
      ["resolution", "fast, default, accurate"]),
     ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid}\n"
-     "resolution: {growth_ratio: 5}\n", ["resolution.growth_ratio", "[1, 4]"]),
+     "resolution: {growth_ratio: 5}\n", ["resolution.growth_ratio", "[1, 2]"]),
     ("model: dft\ntheta_Y: 0.96\nsubstrate: {kind: rigid}\n", ["gamma_SV", "required"]),
     ("model: dft\ntheta_Y: 0.96\ngamma_SV: 1\nsubstrat: {kind: rigid}\n", ["substrat"]),
     ("theta_Y: [unclosed\n", ["cannot read"]),

@@ -211,7 +211,10 @@ def test_dft_outside_its_softness_range_is_refused():
 
 @pytest.mark.parametrize("resolution, schema_says, code_says", [
     ({"spacing_at_line": -0.1}, r"-0\.1 is less than or equal to the minimum of 0",
-     r"resolution\.spacing_at_line = -0\.1 is outside the allowed range \(0, 1\]"),
+     r"resolution\.spacing_at_line = -0\.1 is outside the allowed range \(0, 0\.5\]"),
+    ({"solid_growth_ratio": 3.0}, r"3\.0 is greater than the maximum of 2",
+     r"resolution\.solid_growth_ratio = 3\.0 is outside the allowed range \[1, 2\] \(every "
+     r"DFT case also solves at twice the spacing"),
     ({"extent": 5.0}, r"5\.0 is less than the minimum of 10",
      r"resolution\.extent = 5\.0 is outside the allowed range \[10, 1e8\]"),
 ])

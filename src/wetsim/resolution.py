@@ -175,6 +175,13 @@ def setting_for_error(target_error, kind, where="resolution"):
     return Resolution(**{**values, "max_iterations": PRESETS["default"].max_iterations})
 
 
+#: What a case may ask for, narrower than what a :class:`Resolution` can hold, so that its
+#: error-estimate resolution (twice the spacing, :meth:`Resolution.refined` by 0.5) is one.
+CASE_RANGES = {"spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]"),
+               "growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
+               "solid_growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]")}
+
+
 def resolution_from(spec, where="resolution", kind="rigid"):
     """A :class:`Resolution` from a preset name, ``{target_error: e}`` or a mapping of values
     (missing keys: default); ``kind`` (rigid, normal, vectorial) selects the measurements
@@ -204,4 +211,10 @@ def resolution_from(spec, where="resolution", kind="rigid"):
         raise ParameterError(f"{where}.max_iterations = {values['max_iterations']!r}: "
                              f"expected an integer >= 1")
     values["max_iterations"] = int(values["max_iterations"])
+    for name, (inside, allowed) in CASE_RANGES.items():
+        if not inside(values[name]):
+            raise ParameterError(
+                f"{where}.{name} = {values[name]!r} is outside the allowed range {allowed} "
+                f"(every DFT case also solves at twice the spacing for its error estimate, "
+                f"which doubles spacing_at_line and squares the growth ratios)")
     return Resolution(**values)

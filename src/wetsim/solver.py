@@ -24,6 +24,7 @@ from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape, sampled_angles
 from wetsim.scene import Case
+from wetsim.validation import ParameterError
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.stress import surface_force
 
@@ -129,11 +130,15 @@ def _richardson_error(value, coarse_value, coarser_value):
 
 def _coarser(resolution):
     """The resolution at four times the spacing, or None where its spacing at the line
-    would no longer resolve the cut-off a (above ``DFT_MAX_SPACING``): there the order
-    cannot be observed and the estimate takes order 2."""
+    would no longer resolve the cut-off a (above ``DFT_MAX_SPACING``) or a growth ratio
+    would leave its range (a ratio to the fourth power): there the order cannot be
+    observed and the estimate takes order 2."""
     if 4 * resolution.spacing_at_line > DFT_MAX_SPACING:
         return None
-    return resolution.refined(0.25)
+    try:
+        return resolution.refined(0.25)
+    except ParameterError:
+        return None
 
 
 def _status(solution, coarse, resolution, what):

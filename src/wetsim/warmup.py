@@ -1,17 +1,23 @@
 """Compile every numba kernel of wetsim once, e.g. before a pipeline fans out."""
 
+import math
 import time
 
 from wetsim._jit import numba_environment
 
 
 def warm_up():
-    """Solve one small case with every compiled path; return timing and the numba environment.
+    """Run every compiled path once; return the timings and the numba environment.
 
-    The first solve compiles the kernels or loads them from numba's on-disk
-    cache; the second shows the cost after compilation.
+    One small rigid case is solved twice (the domain kernels: the first solve
+    compiles them or loads them from numba's on-disk cache, the second shows the
+    cost after that), and the influence matrices of a layer and of a half-space are
+    built (the elastic kernels, which only coupled cases use).  Otherwise the first
+    coupled jobs of a study would each compile those at once.
     """
     start = time.perf_counter()
+    from wetsim.coupled import CoupledProblem
+    from wetsim.resolution import PRESETS
     from wetsim.scene import case_from_mapping
     from wetsim.solver import solve_case
 
@@ -20,4 +26,8 @@ def warm_up():
     solve_case(case)
     first = time.perf_counter() - start
     second = solve_case(case).wall_time
-    return {"first_solve_s": first, "second_solve_s": second, **numba_environment()}
+    elastic_start = time.perf_counter()
+    for h_over_a in (10.0, math.inf):
+        CoupledProblem(1.0, 1.0, 1.0, h_over_a, PRESETS["fast"])
+    return {"first_solve_s": first, "second_solve_s": second,
+            "elastic_kernels_s": time.perf_counter() - elastic_start, **numba_environment()}

@@ -63,9 +63,9 @@ $defs:
         additionalProperties: false
         properties:
           preset: {$ref: "#/$defs/preset"}
-          spacing_at_line: {type: number, exclusiveMinimum: 0, maximum: 1}
-          growth_ratio: {type: number, minimum: 1, maximum: 4}
-          solid_growth_ratio: {type: number, minimum: 1, maximum: 4}
+          spacing_at_line: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          growth_ratio: {type: number, minimum: 1, maximum: 2}
+          solid_growth_ratio: {type: number, minimum: 1, maximum: 2}
           dft_extent: {type: number, minimum: 1, maximum: 100}
           core: {type: number, minimum: 0, exclusiveMaximum: 1.0e+8}
           extent: {type: number, minimum: 10, maximum: 1.0e+8}
