@@ -292,7 +292,7 @@ def markdown(record):
     parts = {q: last[f"{q}_calls"] * last[q if q != "lu" else "lu_after_jacobian"][STATISTIC]
              for q in ("residual", "jacobian", "lu")}
     lines += ["", f"At the finest rung the coupled solve's {last['residual_calls']} residuals "
-              f"(including the two of each Jacobian's ray column), "
+              f"(Newton's and the line search's), "
               f"{last['jacobian_calls']} Jacobians and {last['lu_calls']} LUs account for "
               f"{fmt(parts['residual'])}, {fmt(parts['jacobian'])} and {fmt(parts['lu'])} of its "
               f"{fmt(last['solve'][STATISTIC])} (counts times the minimum times per call at the "

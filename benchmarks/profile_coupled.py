@@ -55,12 +55,12 @@ from wetsim.scene import case_from_mapping  # noqa: E402
 
 CASES = [("normal", 10.0), ("normal", 1000.0), ("vectorial", 1000.0)]
 KERNELS = ("_integral_kernel", "_gradient_kernel", "_vertex_derivative_kernel",
-           "_comoving_kernel", "_solid_angle_kernel")
+           "_ray_turn_kernel", "_comoving_kernel", "_solid_angle_kernel")
 KERNEL_NAMES = {f"domain.{k}" for k in KERNELS} | {"elastic._assemble"}
-COUPLED_METHODS = ("__init__", "residual", "jacobian", "state", "stress", "traction",
+COUPLED_METHODS = ("__init__", "residual", "jacobian", "fields", "state", "stress", "traction",
                    "depth_field", "vectorial_part", "normals", "_point_derivatives",
                    "_local_stress_derivatives", "_vectorial_derivatives", "_depth_derivatives",
-                   "_normal_derivatives", "rigid_start")
+                   "_normal_derivatives", "_ray_column", "rigid_start")
 
 
 def make_case(transmission, softness, resolution):
@@ -102,9 +102,11 @@ def install(tracer, captured):
         captured.setdefault("solves", {})[token] = result
 
     tracer.wrap(solver, "_coupled", "_coupled",
-                label=lambda case, resolution, deadline, progress, label: label,
-                before=lambda case, resolution, deadline, progress, label: label, after=keep)
+                label=lambda case, resolution, deadline, progress, label, near=None: label,
+                before=lambda case, resolution, deadline, progress, label, near=None: label,
+                after=keep)
     tracer.wrap(solver, "solve_with_continuation", "continuation")
+    tracer.wrap(solver, "solve_near", "continuation")
 
     def corrector_before(*args, **kwargs):
         return tracer.counts["CoupledProblem.jacobian"]
@@ -146,7 +148,9 @@ RESIDUAL_PARTS = (("CoupledProblem.depth_field", "residual: F by the depth integ
                   ("CoupledProblem.state", "residual: state (nodes, boundaries)"),
                   ("CoupledProblem.vectorial_part", "residual: -d(F t)/dx"),
                   ("CoupledProblem.normals", "residual: normals"))
-JACOBIAN_PARTS = (("CoupledProblem._depth_derivatives", "Jacobian: dF/dshape (_depth_derivatives)"),
+RAY = "Jacobian: ray-angle column (exact, _ray_column)"
+JACOBIAN_PARTS = (("CoupledProblem._ray_column", RAY),
+                  ("CoupledProblem._depth_derivatives", "Jacobian: dF/dshape (_depth_derivatives)"),
                   ("CoupledProblem._vectorial_derivatives",
                    "Jacobian: d(-d(F t)/dx)/dP, F frozen (_vectorial_derivatives)"),
                   ("CoupledProblem._point_derivatives",
@@ -155,17 +159,16 @@ JACOBIAN_PARTS = (("CoupledProblem._depth_derivatives", "Jacobian: dF/dshape (_d
                    "Jacobian: local differences (Laplace stress, normals)"),
                   ("CoupledProblem._normal_derivatives",
                    "Jacobian: local differences (Laplace stress, normals)"))
-RECOMPUTED = ("CoupledProblem.state", "CoupledProblem.stress", "CoupledProblem.depth_field",
-              "CoupledProblem.normals")
-RAY = "Jacobian: ray-angle column (2 residuals, central difference)"
-RECOMPUTE = "Jacobian: state, stress and F recomputed (same z as the last residual)"
+RECOMPUTED = ("CoupledProblem.fields", "CoupledProblem.state", "CoupledProblem.stress",
+              "CoupledProblem.depth_field", "CoupledProblem.normals")
+RECOMPUTE = "Jacobian: state, stress and F not kept from the residual (CoupledProblem.fields)"
 JAC_REST = "Jacobian: NumPy assembly (G @ dt, chain rule, loops over nodes)"
 RESIDUAL_REST = "residual: interface rows (I_L + beta I_S at lv), G @ t"
 CATEGORY_ORDER = [
     "setup: CoupledProblem (nodes, influence matrix)",
     "rigid start (interface Newton on the undeformed solid)",
     *[label for _, label in RESIDUAL_PARTS], RESIDUAL_REST,
-    RAY, RECOMPUTE, *dict.fromkeys(label for _, label in JACOBIAN_PARTS), JAC_REST,
+    RECOMPUTE, *dict.fromkeys(label for _, label in JACOBIAN_PARTS), JAC_REST,
     "LU factorisation (scipy lu_factor)", "LU solves (scipy lu_solve)",
     "continuation and Newton bookkeeping", "post-processing (angles, forces, profiles)",
 ]
@@ -183,8 +186,6 @@ def category(path):
         return "LU solves (scipy lu_solve)"
     if "CoupledProblem.jacobian" in names:
         rest = names[names.index("CoupledProblem.jacobian") + 1:]
-        if "CoupledProblem.residual" in rest:
-            return RAY
         if rest and rest[0] in RECOMPUTED:
             return RECOMPUTE
         for name, label in JACOBIAN_PARTS:
@@ -239,8 +240,6 @@ def analyse(tracer, captured, total_wall):
             return lambda p: in_label(p) and pred(names_of(p))
 
         newton_res = under(lambda n: n[-1] == "CoupledProblem.residual" and n[-2] == "newton")
-        ray_res = under(lambda n: n[-1] == "CoupledProblem.residual"
-                        and n[-2] == "CoupledProblem.jacobian")
         jac = under(lambda n: n[-1] == "CoupledProblem.jacobian")
         correctors = captured.get("correctors", {}).get(label, [])
         iterations = sum(c["iterations"] for c in correctors)
@@ -263,8 +262,6 @@ def analyse(tracer, captured, total_wall):
             "residuals_newton": r_newton,
             "line_search_backtracks": r_newton - len(correctors) - iterations,
             "discarded_chord_steps": sum(max(0, c["jacobians"] - 1) for c in correctors),
-            "residuals_ray_column": sum(tracer.records[p][1] for p in tracer.records
-                                        if ray_res(p)),
             "jacobians": n_jac,
             "lu_factor": sum(tracer.records[p][1] for p in tracer.records
                              if under(lambda n: n[-1] == "lu_factor")(p)),
@@ -272,11 +269,7 @@ def analyse(tracer, captured, total_wall):
                             if under(lambda n: n[-1] == "lu_solve")(p)),
             "rigid_start_iterations": captured.get("rigid_iterations", {}).get(label, []),
             "pairs_per_residual": res_pairs / max(1, r_newton),
-            "pairs_per_jacobian_without_ray": (jac_pairs - sum(
-                rec[2] for p, rec in tracer.records.items()
-                if in_label(p) and is_kernel(p) and "CoupledProblem.jacobian" in p
-                and "CoupledProblem.residual" in p[p.index("CoupledProblem.jacobian"):]))
-            / max(1, n_jac),
+            "pairs_per_jacobian": jac_pairs / max(1, n_jac),
             "seconds_per_residual": tracer.total(newton_res)[0] / max(1, r_newton),
             "seconds_per_jacobian": tracer.total(jac)[0] / max(1, n_jac),
             "seconds_per_lu_factor": tracer.total(under(lambda n: n[-1] == "lu_factor"))[0]
@@ -315,10 +308,6 @@ def analyse(tracer, captured, total_wall):
         "rigid_start_s": seconds(lambda n: n[-1] == "CoupledProblem.rigid_start"),
         "setup_s": seconds(lambda n: n[-1] == "CoupledProblem.__init__"),
         "depth_field_calls": tracer.counts["CoupledProblem.depth_field"],
-        "gradient_with_vertex_derivatives_s": sum(
-            own[p] for p in own if p[-1] == "domain._gradient_kernel"
-            and ("CoupledProblem._point_derivatives" in p
-                 or "CoupledProblem._depth_derivatives" in p)),
         "bookkeeping_s": categories.get("continuation and Newton bookkeeping",
                                         {"seconds": 0.0})["seconds"],
     }
@@ -537,36 +526,6 @@ def opportunities(run, blas=None):
         return cat.get(name, {"seconds": 0.0})["seconds"] / total
 
     items = []
-    ray = share(RAY)
-    items.append({
-        "name": "ray-angle column of the Jacobian by two full residuals",
-        "saving": ray,
-        "text": (f"CoupledProblem.jacobian evaluates two whole residuals for the central "
-                 f"difference of the far-ray column: {ray:.0%} of the case "
-                 f"({sum(s['residuals_ray_column'] for s in run['per_solve'].values())} "
-                 f"residuals). Only the liquid's outgoing ray v + s e(phi) moves: dI_L(r)/dphi "
-                 f"= -int_0^inf f(|v + s e - r|) s ds (one segment per target, the moment "
-                 f"int f t dt the kernels already compute, extended to the ray) for I_L at the "
-                 f"interface nodes, at the field nodes and, vectorial, at the depth points; the "
-                 f"I_S terms do not change at all. Saves nearly all of it.")})
-    again = share(RECOMPUTE)
-    items.append({
-        "name": "state, stress and F recomputed in the Jacobian",
-        "saving": again,
-        "text": (f"CoupledProblem.jacobian recomputes state(z), stress(P) and (vectorial) "
-                 f"depth_field(P) at the z whose residual Newton has just evaluated: "
-                 f"{again:.0%} of the case. Caching the last residual's sigma, normals and F "
-                 f"(keyed on z) removes it.")})
-    gradient = run["summary"]["gradient_with_vertex_derivatives_s"] / total
-    items.append({
-        "name": "domain_gradient next to vertex_derivatives on the same targets",
-        "saving": gradient,
-        "text": (f"grad_r I_D = -(row sums of vertex_derivatives) exactly (translating every "
-                 f"vertex is translating the target back; checked to 3e-15), yet "
-                 f"CoupledProblem._point_derivatives and _depth_derivatives run "
-                 f"_gradient_kernel on the targets whose vertex derivatives they have just "
-                 f"computed: {gradient:.0%} of the case. Use -dx.sum(1), -dz.sum(1) (also for "
-                 f"the liquid in LiquidInterface.jacobian).")})
     lu = share("LU factorisation (scipy lu_factor)")
     n, ns = main["unknowns"] + 1, main["solid_nodes"]
     reduced = 1.0 - ((n - ns) / n) ** 3
@@ -671,8 +630,7 @@ def opportunities(run, blas=None):
                       if k in ("residual: F by the depth integral (vectorial)",
                                "Jacobian: dF/dshape (_depth_derivatives)")) / total
         depth = run["kernel_split"].get("liquid at depth points (F)")
-        text = (f"F (residual) and dF/dshape (Jacobian) take {f_share:.0%} of the case, plus the "
-                f"F inside the ray column and the recomputed F above.")
+        text = f"F (residual) and dF/dshape (Jacobian) take {f_share:.0%} of the case."
         if depth:
             text += (f" One F is {depth['targets']} depth points x {depth['segments']} segments "
                      f"= {depth['pairs'] / 1e6:.2f} M pairs, {depth['full_s'] * 1e3:.0f} ms on 1 "
@@ -681,8 +639,8 @@ def opportunities(run, blas=None):
                      f"(atan2 and tails: the depth points are mostly far from the liquid) and "
                      f"{depth['inner_only_s'] / depth['full_s']:.0%} the inner pieces.")
         if f_evals:
-            text += (f" F is evaluated {f_evals} times in the case (residuals, ray columns, "
-                     f"Jacobians, post-processing).")
+            text += (f" F is evaluated {f_evals} times in the case (residuals, Jacobians when "
+                     f"not kept from the residual, post-processing).")
         items.append({"name": "F by the depth integral (vectorial)", "saving": None,
                       "text": text})
     ranked = sorted([i for i in items if i["saving"] is not None], key=lambda i: -i["saving"])
@@ -746,13 +704,13 @@ def case_markdown(run, top):
             ("residuals_newton", "residuals by Newton"),
             ("line_search_backtracks", "  of which line-search halvings"),
             ("discarded_chord_steps", "chord steps rejected (Jacobian refreshed)"),
-            ("jacobians", "Jacobians"), ("residuals_ray_column", "residuals in the ray column"),
+            ("jacobians", "Jacobians"),
             ("lu_factor", "LU factorisations"), ("lu_solve", "LU solves"),
             ("rigid_start_iterations", "rigid-start Newton iterations"),
             ("pairs_per_residual", "kernel pairs per residual"),
-            ("pairs_per_jacobian_without_ray", "kernel pairs per Jacobian (without ray column)"),
+            ("pairs_per_jacobian", "kernel pairs per Jacobian"),
             ("seconds_per_residual", "time per residual"),
-            ("seconds_per_jacobian", "time per Jacobian (with ray column)"),
+            ("seconds_per_jacobian", "time per Jacobian"),
             ("seconds_per_lu_factor", "time per LU factorisation")]
     labels = list(run["per_solve"])
 
