@@ -1,14 +1,16 @@
 """Where the time of one ``wetsim.domain._integral_kernel`` call goes (benchmark helper).
 
 The kernel sums, over every (target, segment) pair, the outer pieces of the
-segment (``|t| >= t1``: an ``atan2`` for the subtended angle and the
-closed-form ``rho^-5`` tail) and, for pairs within the unit circle, the
-inner piece (Gauss-Legendre of order ``domain.GAUSS_ORDER`` of ``g(rho)``,
+segment (``|t| >= t1``: the closed-form ``rho^-5`` tail, and the subtended
+angle, by an ``atan2`` per piece for segments within a of the target and
+telescoped over runs of farther edges) and, for pairs within the unit circle,
+the inner piece (Gauss-Legendre of order up to ``domain.GAUSS_ORDER`` of ``g(rho)``,
 each node an ``asin``-free ``sin``/``cos`` plus ``f`` by its 40-term series or
-its closed form).  The three kernels here run the same loops with the same
-compiled helpers of :mod:`wetsim.domain` and the same fastmath flags, but
-do only the outer pieces, only the inner pieces, or only the loop and the
-local coordinates, so the cost of a call splits into those parts.  They are
+its closed form).  "Outer only" is the kernel itself with an empty
+Gauss-Legendre rule; the two kernels here run the same loops with the same
+compiled helpers of :mod:`wetsim.domain` and the same fastmath flags but do
+only the inner pieces, or only the loop and the local coordinates, so the cost
+of a call splits into those parts.  They are
 compiled on first use and cached by numba (``benchmarks/__pycache__``).
 Timed with one numba thread by default (a loaded machine disturbs a single
 thread least) and summarised by the minimum over interleaved rounds.
@@ -19,42 +21,19 @@ import numpy as np
 
 from wetsim import domain
 from wetsim._jit import FASTMATH
-from wetsim.potentials import P_INF
 
 _local = domain._local
 _inner_radius = domain._inner_radius
-_sweep = domain._sweep
-_moment5 = domain._moment5
 _inner_remainder = domain._inner_remainder
+#: Gauss-Legendre rules of no node: the full kernel then skips the inner pieces'
+#: quadrature (it still finds their angles and intervals), which is its "outer only" part.
+_NO_NODES = domain.gauss_rules([(float("inf"), 0)])
 
 _njit = numba.njit(parallel=True, fastmath=set(FASTMATH), error_model="numpy", cache=True)
 
 
 @_njit
-def outer_only(start, tangent, s0, s1, arc, targets):
-    out = np.empty(targets.shape[0])
-    for m in numba.prange(targets.shape[0]):
-        rx = targets[m, 0]
-        rz = targets[m, 1]
-        omega = arc
-        integral = 0.0
-        for j in range(start.shape[0]):
-            d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
-            t1 = _inner_radius(d)
-            if ta < -t1:
-                q = min(tb, -t1)
-                omega += _sweep(d, ta, q)
-                integral += 0.5 * d * _moment5(d, ta, q)
-            if tb > t1:
-                p = max(ta, t1)
-                omega += _sweep(d, p, tb)
-                integral += 0.5 * d * _moment5(d, p, tb)
-        out[m] = P_INF * omega - integral
-    return out
-
-
-@_njit
-def inner_only(start, tangent, s0, s1, targets, gl_x, gl_w):
+def inner_only(start, tangent, s0, s1, targets, rules):
     out = np.empty(targets.shape[0])
     for m in numba.prange(targets.shape[0]):
         rx = targets[m, 0]
@@ -66,7 +45,7 @@ def inner_only(start, tangent, s0, s1, targets, gl_x, gl_w):
             na = max(ta, -t1)
             nb = min(tb, t1)
             if na < nb:
-                integral += d * _inner_remainder(d, t1, na, nb, gl_x, gl_w)
+                integral += d * _inner_remainder(d, t1, na, nb, rules)
         out[m] = integral
     return out
 
@@ -112,11 +91,12 @@ def split(boundary, targets, rounds=7, budget=0.05, threads=1):
     start, tangent, s0, s1 = domain._segment_table(boundary)
     arc = domain._arc_at_infinity(boundary)
     targets = np.ascontiguousarray(np.asarray(targets, dtype=np.float64).reshape(-1, 2))
-    gx, gw = domain._GL_X, domain._GL_W
+    rules = domain._RULES
     calls = {
-        "full": lambda: domain._integral_kernel(start, tangent, s0, s1, arc, targets, gx, gw),
-        "outer_only": lambda: outer_only(start, tangent, s0, s1, arc, targets),
-        "inner_only": lambda: inner_only(start, tangent, s0, s1, targets, gx, gw),
+        "full": lambda: domain._integral_kernel(start, tangent, s0, s1, arc, targets, rules),
+        "outer_only": lambda: domain._integral_kernel(start, tangent, s0, s1, arc, targets,
+                                                      _NO_NODES),
+        "inner_only": lambda: inner_only(start, tangent, s0, s1, targets, rules),
         "loop_only": lambda: loop_only(start, tangent, s0, s1, targets),
     }
     original = numba.get_num_threads()

@@ -599,7 +599,7 @@ def opportunities(run, blas=None):
                  f"on 1 thread); the inner pieces alone (Gauss-Legendre "
                  f"of order {domain.GAUSS_ORDER} on {sum(v['inner_pairs'] for v in split.values())}"
                  f" pairs) {inner * 1e3:.1f} ms ({inner / full:.0%}), the outer pieces alone "
-                 f"(atan2 + tail) {outer * 1e3:.1f} ms ({outer / full:.0%}).")})
+                 f"(angles and tails) {outer * 1e3:.1f} ms ({outer / full:.0%}).")})
     solves = run["per_solve"]
     if len(solves) > 1:
         est = sum(v["wall_s"] for k, v in solves.items() if k != "solve") / total
@@ -636,7 +636,7 @@ def opportunities(run, blas=None):
                      f"= {depth['pairs'] / 1e6:.2f} M pairs, {depth['full_s'] * 1e3:.0f} ms on 1 "
                      f"thread ({1e9 * depth['full_s'] / depth['pairs']:.0f} ns per pair), "
                      f"{depth['outer_only_s'] / depth['full_s']:.0%} of it the outer pieces "
-                     f"(atan2 and tails: the depth points are mostly far from the liquid) and "
+                     f"(angles and tails: the depth points are mostly far from the liquid) and "
                      f"{depth['inner_only_s'] / depth['full_s']:.0%} the inner pieces.")
         if f_evals:
             text += (f" F is evaluated {f_evals} times in the case (residuals, Jacobians when "

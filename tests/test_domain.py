@@ -220,9 +220,26 @@ def test_gauss_order_is_converged():
     targets = np.r_[b.vertices, b.vertices[3] + rng.normal(size=(30, 2)) * np.logspace(-9, 0, 30)[:, None]]
     start, tangent, s0, s1 = dm._segment_table(b)
     high = dm._integral_kernel(
-        start, tangent, s0, s1, dm._arc_at_infinity(b), targets, *np.polynomial.legendre.leggauss(48)
+        start, tangent, s0, s1, dm._arc_at_infinity(b), targets, dm.gauss_rules([(math.inf, 48)])
     )
     assert np.allclose(dm.domain_integral(b, targets), high, rtol=0, atol=1e-14)
+
+
+def test_shorter_rules_on_short_pieces_match_order_40():
+    """The inner pieces' order by half-width (domain.GAUSS_ORDER_BY_HALF_WIDTH) against
+    order 40 everywhere, for int g dt, int f dt and int f t dt on random pieces, many short."""
+    rng = np.random.default_rng(12)
+    reference = dm.gauss_rules([(math.inf, 40)])
+    worst = 0.0
+    for _ in range(4000):
+        d = rng.uniform(-1.0, 1.0) * rng.uniform() ** 2
+        t1 = math.sqrt((1.0 - d) * (1.0 + d))
+        a = rng.uniform(-t1, t1)
+        b = min(t1, a + 10.0 ** rng.uniform(-3.0, 0.4))
+        results = [(dm._inner_remainder(d, t1, a, b, rules), *dm._inner_moments(d, t1, a, b, rules))
+                   for rules in (dm._RULES, reference)]
+        worst = max(worst, *np.abs(np.subtract(*results)))
+    assert worst < 5e-15
 
 
 # ---------------------------------------------------------------- solid angle
@@ -352,7 +369,7 @@ def _per_segment_integral(boundary, r):
     omega1, integral = dm._arc_at_infinity(boundary), 0.0
     for j in range(len(start)):
         d, ta, tb = dm._local(start, tangent, s0, s1, j, r[0], r[1])
-        angle, part = dm._segment_potential(d, ta, tb, dm._GL_X, dm._GL_W)
+        angle, part = dm._segment_potential(d, ta, tb, dm._RULES)
         omega1 += angle
         integral += part
     return pt.P_INF * omega1 - integral

@@ -35,7 +35,8 @@ split ``t`` at the unit circle, ``|t| = t1 = sqrt(1 - d^2)``.
   :func:`wetsim.potentials.q_remainder_scalar`): the ``P_inf`` part is the
   Lorentzian ``d/(d^2 + t^2)``, whose integral is the angle the inner piece
   subtends at ``r``; the remainder ``d int g dt`` is smooth and goes to
-  Gauss-Legendre in ``t = t1 sin(theta)``, which makes the square-root
+  Gauss-Legendre in ``t = t1 sin(theta)`` (fewer nodes on shorter pieces,
+  :data:`GAUSS_ORDER_BY_HALF_WIDTH`), which makes the square-root
   behaviour of ``f`` and ``g`` at ``rho = 1`` analytic.
 * ``Omega_D`` minus the angles of all inner pieces is ``Omega_1(r)``, the
   angle ``D`` occupies on the unit circle around ``r``, equal to the angle
@@ -67,12 +68,37 @@ import numpy as np
 from wetsim._jit import jit, jit_parallel
 from wetsim.potentials import P_INF, f_scalar, q_remainder_scalar
 
-#: Gauss-Legendre order of the inner-piece integrals (``rho < 1``).  The
+#: Largest Gauss-Legendre order of the inner-piece integrals (``rho < 1``).  The
 #: integrand is analytic in ``theta``: on a 220-vertex curved boundary with
 #: targets on and near it, ``I_D`` agrees with order 64 to 3e-8 (order 8),
 #: 3e-12 (12), 9e-16 (16); the gradient to 6e-7, 5e-11, 2e-15.
 GAUSS_ORDER = 16
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(GAUSS_ORDER)
+#: Order of the inner-piece rule by the half-width of the piece in ``theta``: a short
+#: piece needs fewer nodes.  Over 60000 random pieces the largest absolute error of
+#: ``int g dt`` against order 40 is 1e-17 (order 4 up to 0.02), 6e-17 (6, 0.1), 7e-17
+#: (8, 0.2), 2e-16 (10, 0.5), 4e-16 (12, 0.8) and 2e-15 (16, up to pi/2), as with order 16
+#: everywhere (tests/test_domain.py checks the moments of f too).
+GAUSS_ORDER_BY_HALF_WIDTH = ((0.02, 4), (0.1, 6), (0.2, 8), (0.5, 10), (0.8, 12),
+                             (math.inf, GAUSS_ORDER))
+
+
+def gauss_rules(orders_by_half_width):
+    """``(nodes, weights, half_widths, orders)`` of Gauss-Legendre rules on [-1, 1]: row k
+    (zero-padded) is the rule of ``orders[k]`` nodes for pieces of half-width (in theta)
+    up to ``half_widths[k]``; the last half-width must be ``inf``."""
+    widths = np.array([w for w, _ in orders_by_half_width], dtype=np.float64)
+    orders = np.array([n for _, n in orders_by_half_width], dtype=np.int64)
+    if widths[-1] != math.inf:
+        raise ValueError("the last half-width of the Gauss-Legendre rules must be inf")
+    nodes = np.zeros((len(orders), max(1, orders.max())))
+    weights = np.zeros_like(nodes)
+    for k, n in enumerate(orders):
+        if n:
+            nodes[k, :n], weights[k, :n] = np.polynomial.legendre.leggauss(n)
+    return nodes, weights, widths, orders
+
+
+_RULES = gauss_rules(GAUSS_ORDER_BY_HALF_WIDTH)
 
 #: A target is on the boundary (for :func:`solid_angle`) within this
 #: fraction of the local edge length (a ray takes its adjacent edge's
@@ -229,25 +255,39 @@ def _inner_node(d, t1, mid, half, x):
 
 
 @jit
-def _inner_remainder(d, t1, na, nb, gl_x, gl_w):
+def _rule_for(rules, half):
+    """Row of ``rules`` (:func:`gauss_rules`) for a piece of half-width ``half``."""
+    widths = rules[2]
+    k = 0
+    while half > widths[k]:
+        k += 1
+    return k
+
+
+@jit
+def _inner_remainder(d, t1, na, nb, rules):
     """``int_na^nb g(sqrt(d^2 + t^2)) dt`` on the inner piece, ``t = t1 sin(theta)``."""
     mid, half = _inner_interval(t1, na, nb)
+    nodes, weights, _, orders = rules
+    row = _rule_for(rules, half)
     total = 0.0
-    for k in range(gl_x.size):
-        _, rho, jacobian = _inner_node(d, t1, mid, half, gl_x[k])
-        total += gl_w[k] * q_remainder_scalar(rho) * jacobian
+    for k in range(orders[row]):
+        _, rho, jacobian = _inner_node(d, t1, mid, half, nodes[row, k])
+        total += weights[row, k] * q_remainder_scalar(rho) * jacobian
     return half * total
 
 
 @jit
-def _inner_moments(d, t1, na, nb, gl_x, gl_w):
+def _inner_moments(d, t1, na, nb, rules):
     """``(int f dt, int f t dt)`` over the inner piece ``[na, nb]``, ``t = t1 sin(theta)``."""
     mid, half = _inner_interval(t1, na, nb)
+    nodes, weights, _, orders = rules
+    row = _rule_for(rules, half)
     m0 = 0.0
     m1 = 0.0
-    for k in range(gl_x.size):
-        t, rho, jacobian = _inner_node(d, t1, mid, half, gl_x[k])
-        wf = gl_w[k] * f_scalar(rho) * jacobian
+    for k in range(orders[row]):
+        t, rho, jacobian = _inner_node(d, t1, mid, half, nodes[row, k])
+        wf = weights[row, k] * f_scalar(rho) * jacobian
         m0 += wf
         m1 += wf * t
     return half * m0, half * m1
@@ -265,7 +305,7 @@ def _outer_integral(d, t1, ta, tb):
 
 
 @jit
-def _segment_potential(d, ta, tb, gl_x, gl_w):
+def _segment_potential(d, ta, tb, rules):
     """Segment part of ``I_D``: ``(angle of outer pieces, boundary integral)``.
 
     The boundary integral is ``sum_outer d/2 int rho^-5 dt + d int_inner g dt``
@@ -281,7 +321,7 @@ def _segment_potential(d, ta, tb, gl_x, gl_w):
     na = max(ta, -t1)
     nb = min(tb, t1)
     if na < nb:
-        integral += d * _inner_remainder(d, t1, na, nb, gl_x, gl_w)
+        integral += d * _inner_remainder(d, t1, na, nb, rules)
     return angle, integral
 
 
@@ -307,7 +347,7 @@ def _cut_crossing(ax, az, bx, bz):
 
 
 @jit
-def _segment_f_moments(d, ta, tb, gl_x, gl_w, with_t):
+def _segment_f_moments(d, ta, tb, rules, with_t):
     """``(int f dt, int f t dt)`` over ``[ta, tb]``; the second only if ``with_t``.
 
     Outer pieces in closed form (``f = 3/(2 rho^5)``), the inner piece by
@@ -330,14 +370,14 @@ def _segment_f_moments(d, ta, tb, gl_x, gl_w, with_t):
     na = max(ta, -t1)
     nb = min(tb, t1)
     if na < nb:
-        i0, i1 = _inner_moments(d, t1, na, nb, gl_x, gl_w)
+        i0, i1 = _inner_moments(d, t1, na, nb, rules)
         m0 += i0
         m1 += i1
     return m0, m1
 
 
 @jit
-def _integral_at(start, tangent, s0, s1, arc, rx, rz, gl_x, gl_w):
+def _integral_at(start, tangent, s0, s1, arc, rx, rz, rules):
     """``I_D`` at one target (module docstring formula).
 
     Edges with no inner piece (farther than a from the target) need no angle
@@ -367,45 +407,45 @@ def _integral_at(start, tangent, s0, s1, arc, rx, rz, gl_x, gl_w):
                        - _polar_angle(start[run, 0] - rx, start[run, 1] - rz)
                        + 2.0 * math.pi * turns)
             run = -1
-        angle, part = _segment_potential(d, ta, tb, gl_x, gl_w)
+        angle, part = _segment_potential(d, ta, tb, rules)
         omega1 += angle
         integral += part
     return P_INF * omega1 - integral
 
 
 @jit_parallel
-def _integral_kernel(start, tangent, s0, s1, arc, targets, gl_x, gl_w):
+def _integral_kernel(start, tangent, s0, s1, arc, targets, rules):
     out = np.empty(targets.shape[0])
     for m in numba.prange(targets.shape[0]):
-        out[m] = _integral_at(start, tangent, s0, s1, arc, targets[m, 0], targets[m, 1], gl_x, gl_w)
+        out[m] = _integral_at(start, tangent, s0, s1, arc, targets[m, 0], targets[m, 1], rules)
     return out
 
 
 @jit
-def _gradient_at(start, tangent, s0, s1, rx, rz, gl_x, gl_w):
+def _gradient_at(start, tangent, s0, s1, rx, rz, rules):
     """``grad_r I_D = -sum_segments n int f dt`` at one target (``a^-1``)."""
     gx = 0.0
     gz = 0.0
     for j in range(start.shape[0]):
         d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
-        m0, _ = _segment_f_moments(d, ta, tb, gl_x, gl_w, False)
+        m0, _ = _segment_f_moments(d, ta, tb, rules, False)
         gx -= tangent[j, 1] * m0
         gz += tangent[j, 0] * m0
     return gx, gz
 
 
 @jit_parallel
-def _gradient_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
+def _gradient_kernel(start, tangent, s0, s1, targets, rules):
     out = np.empty((targets.shape[0], 2))
     for m in numba.prange(targets.shape[0]):
-        gx, gz = _gradient_at(start, tangent, s0, s1, targets[m, 0], targets[m, 1], gl_x, gl_w)
+        gx, gz = _gradient_at(start, tangent, s0, s1, targets[m, 0], targets[m, 1], rules)
         out[m, 0] = gx
         out[m, 1] = gz
     return out
 
 
 @jit
-def _hat_integrals(start, tangent, s0, s1, j, rx, rz, gl_x, gl_w):
+def _hat_integrals(start, tangent, s0, s1, j, rx, rz, rules):
     """``(int f phi_start ds, int f phi_end ds)`` on segment ``j`` (``a^-1``).
 
     On an edge ``phi_start = (tb - t)/L`` and ``phi_end = (t - ta)/L`` are
@@ -416,15 +456,15 @@ def _hat_integrals(start, tangent, s0, s1, j, rx, rz, gl_x, gl_w):
     """
     d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
     if j == 0 or j == start.shape[0] - 1:
-        m0, _ = _segment_f_moments(d, ta, tb, gl_x, gl_w, False)
+        m0, _ = _segment_f_moments(d, ta, tb, rules, False)
         return m0, m0
-    m0, m1 = _segment_f_moments(d, ta, tb, gl_x, gl_w, True)
+    m0, m1 = _segment_f_moments(d, ta, tb, rules, True)
     length = s1[j]
     return (tb * m0 - m1) / length, (m1 - ta * m0) / length
 
 
 @jit_parallel
-def _vertex_derivative_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
+def _vertex_derivative_kernel(start, tangent, s0, s1, targets, rules):
     n_seg = start.shape[0]
     n_vert = n_seg - 1
     dx = np.zeros((targets.shape[0], n_vert))
@@ -432,7 +472,7 @@ def _vertex_derivative_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
     for m in numba.prange(targets.shape[0]):
         for j in range(n_seg):
             w_start, w_end = _hat_integrals(
-                start, tangent, s0, s1, j, targets[m, 0], targets[m, 1], gl_x, gl_w
+                start, tangent, s0, s1, j, targets[m, 0], targets[m, 1], rules
             )
             nx = tangent[j, 1]
             nz = -tangent[j, 0]
@@ -446,25 +486,25 @@ def _vertex_derivative_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
 
 
 @jit_parallel
-def _ray_turn_kernel(start, tangent, s0, s1, targets, gl_x, gl_w):
+def _ray_turn_kernel(start, tangent, s0, s1, targets, rules):
     out = np.empty(targets.shape[0])
     last = start.shape[0] - 1
     for m in numba.prange(targets.shape[0]):
         d, ta, tb = _local(start, tangent, s0, s1, last, targets[m, 0], targets[m, 1])
-        m0, m1 = _segment_f_moments(d, ta, tb, gl_x, gl_w, True)
+        m0, m1 = _segment_f_moments(d, ta, tb, rules, True)
         out[m] = ta * m0 - m1
     return out
 
 
 @jit_parallel
-def _comoving_kernel(start, tangent, s0, s1, vertices, gl_x, gl_w):
+def _comoving_kernel(start, tangent, s0, s1, vertices, rules):
     out = np.empty((vertices.shape[0], 2))
     for k in numba.prange(vertices.shape[0]):
         rx = vertices[k, 0]
         rz = vertices[k, 1]
-        gx, gz = _gradient_at(start, tangent, s0, s1, rx, rz, gl_x, gl_w)
-        _, w_before = _hat_integrals(start, tangent, s0, s1, k, rx, rz, gl_x, gl_w)
-        w_after, _ = _hat_integrals(start, tangent, s0, s1, k + 1, rx, rz, gl_x, gl_w)
+        gx, gz = _gradient_at(start, tangent, s0, s1, rx, rz, rules)
+        _, w_before = _hat_integrals(start, tangent, s0, s1, k, rx, rz, rules)
+        w_after, _ = _hat_integrals(start, tangent, s0, s1, k + 1, rx, rz, rules)
         out[k, 0] = gx + tangent[k, 1] * w_before + tangent[k + 1, 1] * w_after
         out[k, 1] = gz - tangent[k, 0] * w_before - tangent[k + 1, 0] * w_after
     return out
@@ -523,7 +563,7 @@ def domain_integral(boundary, targets):
     """
     start, tangent, s0, s1 = _segment_table(boundary)
     return _integral_kernel(
-        start, tangent, s0, s1, _arc_at_infinity(boundary), _as_targets(targets), _GL_X, _GL_W
+        start, tangent, s0, s1, _arc_at_infinity(boundary), _as_targets(targets), _RULES
     )
 
 
@@ -550,7 +590,7 @@ def solid_angle(boundary, targets):
 def domain_gradient(boundary, targets):
     """``grad_r I_D = -oint f(|r' - r|) n' ds'`` at ``targets``; (M, 2) in ``a^-1``."""
     start, tangent, s0, s1 = _segment_table(boundary)
-    return _gradient_kernel(start, tangent, s0, s1, _as_targets(targets), _GL_X, _GL_W)
+    return _gradient_kernel(start, tangent, s0, s1, _as_targets(targets), _RULES)
 
 
 def vertex_derivatives(boundary, targets):
@@ -565,7 +605,7 @@ def vertex_derivatives(boundary, targets):
     Ray directions stay fixed.
     """
     start, tangent, s0, s1 = _segment_table(boundary)
-    return _vertex_derivative_kernel(start, tangent, s0, s1, _as_targets(targets), _GL_X, _GL_W)
+    return _vertex_derivative_kernel(start, tangent, s0, s1, _as_targets(targets), _RULES)
 
 
 def ray_turn_derivative(boundary, targets):
@@ -578,7 +618,7 @@ def ray_turn_derivative(boundary, targets):
     that is ``t_start int f dt - int f t dt`` (both finite: ``f ~ rho^-5``).
     """
     start, tangent, s0, s1 = _segment_table(boundary)
-    return _ray_turn_kernel(start, tangent, s0, s1, _as_targets(targets), _GL_X, _GL_W)
+    return _ray_turn_kernel(start, tangent, s0, s1, _as_targets(targets), _RULES)
 
 
 def comoving_derivative(boundary):
@@ -588,4 +628,4 @@ def comoving_derivative(boundary):
     (N, 2) in ``a^-1``.
     """
     start, tangent, s0, s1 = _segment_table(boundary)
-    return _comoving_kernel(start, tangent, s0, s1, boundary.vertices, _GL_X, _GL_W)
+    return _comoving_kernel(start, tangent, s0, s1, boundary.vertices, _RULES)
