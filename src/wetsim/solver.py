@@ -24,9 +24,9 @@ from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape, sampled_angles
 from wetsim.scene import Case
-from wetsim.validation import ParameterError
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.stress import surface_force
+from wetsim.validation import ParameterError
 
 #: Order of convergence of the DFT angles under refinement in the asymptotic
 #: range (measured 1.8-1.9 on flat and wedge solids) and the smallest order the
@@ -102,7 +102,7 @@ def solve_analytic(case):
 
 
 def _rigid_interface(case, resolution, deadline, near=None):
-    """``(solid, solution)``: Newton from a straight interface at eq. 3's angle, or, given
+    """``(problem, solution)``: Newton from a straight interface at eq. 3's angle, or, given
     ``near = (problem, solution)`` at another resolution, from that solution resampled."""
     solid = SolidShape.wedge(case.substrate_angle)
     problem = LiquidInterface(case.theta_Y, solid, resolution)
