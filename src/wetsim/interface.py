@@ -39,6 +39,7 @@ from wetsim.potentials import beta as liquid_solid_ratio
 #: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
 FLAT_BOUNDARY_POTENTIAL = 8.0 / 3.0
 
+
 @dataclass(frozen=True, eq=False)
 class SolidShape:
     """Solid surface near the contact line, from the line outward on both sides.
