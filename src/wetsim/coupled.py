@@ -264,9 +264,14 @@ class CoupledProblem:
         self._fields = (np.array(z, dtype=float), fields)
         return fields
 
+    def traction_at(self, z):
+        """:meth:`traction` of the state ``z``, from its :meth:`fields`."""
+        f = self.fields(z)
+        return self._traction(f.P, f.sigma, f.F)
+
     def residual(self, z):
         f = self.fields(z)
-        t = self._traction(f.P, f.sigma, f.F)
+        t = self.traction_at(z)
         r_S = f.u.T.ravel() / self.softness - self.G @ t.T.ravel()
         return np.concatenate([f.r_L, r_S])
 

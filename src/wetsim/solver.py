@@ -251,9 +251,11 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                                 if coarser_resolution else (None, None))
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
-    _, _, P, lv, liquid, solid_boundary = problem.state(problem.join(solution.angles, solution.u))
+    z = problem.join(solution.angles, solution.u)
+    state = problem.fields(z)              # kept from Newton's last residual at z
+    P, lv = state.P, state.lv
     solid = problem.solid_shape(P)
-    traction = problem.traction(P, liquid, solid_boundary)
+    traction = problem.traction_at(z)
     f_x, f_z = node_weights(problem.x) @ traction
     values = {
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
