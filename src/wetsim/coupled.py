@@ -499,10 +499,11 @@ class CoupledProblem:
         return self.join(angles, u)
 
 
-def contact_angles(problem, solution, ell):
-    """theta_L, theta_S, theta_SL, theta_SV measured on chords of arclength ``ell``."""
+def contact_angles(problem, solution, ell, start=0.0):
+    """theta_L, theta_S, theta_SL, theta_SV measured on the faces' chords between
+    arclengths ``start`` and ``ell`` (from the line by default)."""
     P = problem.surface(solution.u)
     solid = problem.solid_shape(P)
     return geometry.contact_angles(solid.wet, solid.wet_direction, solid.dry,
                                    solid.dry_direction,
-                                   geometry.direction(solution.angles[-1]), ell)
+                                   geometry.direction(solution.angles[-1]), ell, start)

@@ -36,15 +36,18 @@ def point_at_arclength(nodes, far_direction, ell):
     return nodes[-1] + far_direction * (ell - walked)
 
 
-def chord_angle(nodes, far_direction, ell):
-    """Direction angle of the chord from ``nodes[0]`` to the point at arclength ``ell``."""
-    return angle_of(point_at_arclength(nodes, far_direction, ell) - nodes[0])
+def chord_angle(nodes, far_direction, ell, start=0.0):
+    """Direction angle of the chord from the point at arclength ``start`` (the line,
+    ``nodes[0]``, by default) to the point at arclength ``ell``."""
+    return angle_of(point_at_arclength(nodes, far_direction, ell)
+                    - point_at_arclength(nodes, far_direction, start))
 
 
-def contact_angles(wet, wet_direction, dry, dry_direction, lv_direction, ell):
-    """``theta_L, theta_S, theta_SL, theta_SV`` (rad) from chords of arclength ``ell``."""
-    wet_angle = chord_angle(wet, wet_direction, ell)
-    dry_angle = chord_angle(dry, dry_direction, ell)
+def contact_angles(wet, wet_direction, dry, dry_direction, lv_direction, ell, start=0.0):
+    """``theta_L, theta_S, theta_SL, theta_SV`` (rad) from the chords of the two solid faces
+    between arclengths ``start`` and ``ell`` (from the line by default)."""
+    wet_angle = chord_angle(wet, wet_direction, ell, start)
+    dry_angle = chord_angle(dry, dry_direction, ell, start)
     theta_S = (dry_angle - wet_angle) % TWO_PI
     theta_L = (wet_angle - angle_of(lv_direction)) % TWO_PI
     theta_SL = (wet_angle - math.pi + math.pi) % TWO_PI - math.pi

@@ -14,7 +14,9 @@ of contact line in gamma, angles in radians, softness = gamma/(E a).
 
 The solid ridge is symmetric, ``theta_SL = theta_SV = (pi - theta_S)/2``: a
 tangential line force gives no normal displacement of an incompressible
-half-space, so only ``f_z`` tilts the two faces.
+half-space, so only ``f_z`` tilts the two faces.  This is the paper's model;
+the corner's own soft limit, with the tilts split by the faces' tensions, is
+:mod:`wetsim.corner` (docs/theory.md section 4.4).
 """
 
 import math
