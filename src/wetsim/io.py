@@ -11,7 +11,12 @@ Contract of a case file (later solvers extend it, never break it):
   ``residual``, ``iterations``, ``wall_time`` (s); the results of a case
   that did not converge are NaN, and its ``reason`` attribute says why;
 * DFT cases add the microscopic angle, forces, resolution numbers and a
-  Richardson estimate ``theta_L_error``; profiles have their own
+  Richardson estimate ``theta_L_error``; elastic DFT cases add the angles
+  at the corner scale (``theta_L_at_corner``, ``theta_S_at_corner``,
+  ``theta_SL_at_corner``, ``theta_SV_at_corner`` on the faces' chords
+  between arclengths ``corner_distance``/2 and ``corner_distance``, with
+  error estimates for the first two) beside
+  those at ``measure_distance``; profiles have their own
   dimensions and are not part of the study dataset: the three interfaces
   as polylines from the contact line (``lv_x, lv_z`` on ``lv``, ``wet_x,
   wet_z`` on ``wet``, ``dry_x, dry_z`` on ``dry``) and, on an elastic
@@ -88,6 +93,21 @@ METADATA = {
     "tolerance": ("1", "residual tolerance of Newton's method"),
     "theta_S_at_h": ("rad", "solid angle between chords of arclength h (finite layer): the "
                      "solid angle at the scale of the layer, paper Fig. 1c"),
+    "theta_L_at_corner": ("rad", "liquid angle at the corner scale, beyond the solid's nose: "
+                          "far-field liquid-vapour direction to the wet face's chord "
+                          "between arclengths corner_distance/2 and corner_distance"),
+    "theta_S_at_corner": ("rad", "solid angle at the corner scale, between the faces' chords "
+                          "from arclength corner_distance/2 to corner_distance"),
+    "theta_SL_at_corner": ("rad", "inclination of the wet face's chord from arclength "
+                           "corner_distance/2 to corner_distance"),
+    "theta_SV_at_corner": ("rad", "inclination of the dry face's chord from arclength "
+                           "corner_distance/2 to corner_distance"),
+    "corner_distance": ("1", "outer arclength of the chords of the angles at the corner "
+                        "scale (the chords start at half of it) / a"),
+    "theta_L_at_corner_error": ("rad", "estimated discretisation error of theta_L_at_corner "
+                                "(Richardson from 2 and 4 times the spacing)"),
+    "theta_S_at_corner_error": ("rad", "estimated discretisation error of theta_S_at_corner "
+                                "(Richardson from 2 and 4 times the spacing)"),
     "max_displacement_gradient": ("1", "largest |du_x/dx|, |du_z/dx| on the surface: linear "
                                   "elasticity assumes it small"),
     "ridge_height": ("1", "height of the solid at the contact line above the undeformed surface / a"),

@@ -46,9 +46,19 @@ SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
 #: on one (benchmarks/profile_coupled.py, 2026-12-15, loaded host).  The pipeline's jobs
 #: get one BLAS thread from Snakemake already; this holds for every caller.
 BLAS_THREADS = 1
+#: The angles at the corner scale of an elastic DFT case (docs/theory.md section 4.4) are
+#: measured on the faces' chords between arclengths CORNER_DISTANCE/2 and CORNER_DISTANCE
+#: (a): beyond the vectorial model's nose, whose faces reach their corner tilts within
+#: 0.5-1.2 a (a chord from the line would keep 0.03 rad of it at 10 a), and well inside
+#: the elastic length Gamma/E of the soft cases (at softness 1e4 the elastic load within
+#: 10 a is 0.002 gamma, and the corner balance (C4)-(C5) gives theta_S to 1e-3 rad).
+CORNER_DISTANCE = 10.0
+#: The angles at the corner scale, in the order of :func:`wetsim.coupled.contact_angles`.
+CORNER_ANGLES = ("theta_L_at_corner", "theta_S_at_corner", "theta_SL_at_corner",
+                 "theta_SV_at_corner")
 #: Results of a case that are NaN unless it converged (diagnostics stay).
-DIAGNOSTIC_VALUES = {"measure_distance", "n_nodes", "spacing_at_line", "growth_ratio", "extent",
-                     "tolerance", "continuation_steps", "continuation_folds", "softness_reached",
+DIAGNOSTIC_VALUES = {"measure_distance", "corner_distance", "n_nodes", "spacing_at_line",
+                     "growth_ratio", "extent", "tolerance", "continuation_steps", "continuation_folds", "softness_reached",
                      "closure_k"}
 
 
@@ -251,6 +261,7 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                                 if coarser_resolution else (None, None))
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
+    corner = contact_angles(problem, solution, CORNER_DISTANCE, CORNER_DISTANCE / 2)
     z = problem.join(solution.angles, solution.u)
     state = problem.fields(z)              # kept from Newton's last residual at z
     P, lv = state.P, state.lv
@@ -263,20 +274,25 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
         "measure_distance": ell, "continuation_steps": solution.continuation_steps,
         "continuation_folds": solution.folds, "softness_reached": solution.softness_reached,
+        **dict(zip(CORNER_ANGLES, corner)), "corner_distance": CORNER_DISTANCE,
         **_resolution_values(case.resolution, len(lv)),
     }
     def measured(problem, result):
-        """theta_L, theta_S and the ridge height of a solve (NaN where it failed)."""
+        """theta_L, theta_S, the ridge height and the two angles at the corner scale of a
+        solve (NaN where it failed)."""
         if not (result and result.converged):
-            return math.nan, math.nan, math.nan
+            return (math.nan,) * 5
         return (*contact_angles(problem, result, ell)[:2],
-                problem.surface(result.u)[problem.c, 1])
+                problem.surface(result.u)[problem.c, 1],
+                *contact_angles(problem, result, CORNER_DISTANCE, CORNER_DISTANCE / 2)[:2])
 
     estimates = [_richardson_error(*triple) for triple in zip(
-        (theta_L, theta_S, values["ridge_height"]), measured(coarse_problem, coarse),
-        measured(coarser_problem, coarser))]
+        (theta_L, theta_S, values["ridge_height"], *corner[:2]),
+        measured(coarse_problem, coarse), measured(coarser_problem, coarser))]
     values.update(theta_L_error=estimates[0][0], theta_L_order=estimates[0][1],
-                  theta_S_error=estimates[1][0], ridge_height_error=estimates[2][0])
+                  theta_S_error=estimates[1][0], ridge_height_error=estimates[2][0],
+                  theta_L_at_corner_error=estimates[3][0],
+                  theta_S_at_corner_error=estimates[4][0])
     gradient = problem.displacement_gradient(solution.u)
     values["max_displacement_gradient"] = gradient
     if math.isfinite(case.h_over_a):

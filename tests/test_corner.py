@@ -1,0 +1,177 @@
+"""The solid corner's force budget and its soft limits (docs/theory.md section 4.4).
+
+Truths: the paper's eqs. 5-6 and 8 (coded independently in wetsim.wedge),
+Neumann's triangle, the closed-form tilt split of a membrane on a local
+foundation, a membrane on the elastic half-space (a continuum model without
+DFT), and the coupled DFT numerics' own force balance.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from wetsim import corner, geometry, wedge
+from wetsim.continuation import solve_with_continuation
+from wetsim.coupled import CoupledProblem, contact_angles
+from wetsim.elastic import influence_matrix, node_weights
+from wetsim.resolution import PRESETS
+from wetsim.scene import case_from_mapping
+from wetsim.solver import CORNER_DISTANCE, solve_case
+
+
+def test_a_chord_that_starts_past_a_bend_has_the_direction_beyond_it():
+    """The corner angles' chords skip the nose: on a face bent at arclength 1 the chord from
+    arclength 2 to 5 has the direction of the second piece, the chord from the line not."""
+    face = np.array([[0.0, 0.0], [-1.0, 0.0], [-1.0 - math.cos(0.3), -math.sin(0.3)]])
+    ray = face[2] - face[1]
+    two_pi = 2 * math.pi
+    assert geometry.chord_angle(face, ray, 5.0, 2.0) % two_pi == pytest.approx(math.pi + 0.3,
+                                                                               abs=1e-14)
+    assert geometry.chord_angle(face, ray, 5.0) % two_pi < math.pi + 0.3 - 0.05
+
+
+@pytest.mark.parametrize("theta_Y", [0.5, 0.96, 2.0])
+@pytest.mark.parametrize("theta_S", [1.2, 2.0, 2.6, math.pi])
+def test_liquid_pulls_the_corner_with_its_own_tension(theta_Y, theta_S):
+    """(C1): under eq. 3 the paper's eqs. 5-6 are gamma (e_LV + e_wet) in the wet face's
+    frame, f_t = 1 + cos theta_L and f_n = sin theta_L."""
+    theta_L = float(wedge.liquid_angle(theta_S, theta_Y))
+    f_t, f_n = wedge.liquid_on_solid_force(theta_L, theta_S, theta_Y)
+    assert f_t == pytest.approx(1.0 + math.cos(theta_L), abs=1e-13)
+    assert f_n == pytest.approx(math.sin(theta_L), abs=1e-13)
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (1.2, 1.0), (0.96, 3.0),
+                                               (2.0, 1.0)])
+def test_symmetric_tilts_reproduce_the_papers_eq8(theta_Y, gamma_SV):
+    """(C4) with equal tilts and eq. 3 at the corner is eq. 8 = 0, the analytic soft limit."""
+    paper = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
+    theta_L, theta_S, theta_SL, theta_SV = corner.vectorial_soft_limit(theta_Y, gamma_SV,
+                                                                       split=False)
+    assert theta_S == pytest.approx(paper.theta_S, abs=1e-10)
+    assert theta_L == pytest.approx(paper.theta_L, abs=1e-10)
+    assert theta_SL == pytest.approx(theta_SV, abs=1e-14)
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (1.2, 1.0), (0.96, 3.0),
+                                               (2.0, 1.0)])
+def test_vectorial_soft_limit_balances_vertically_with_split_tilts(theta_Y, gamma_SV):
+    gamma_wet, gamma_dry = corner.effective_tensions(theta_Y, gamma_SV, "vectorial")
+    assert gamma_wet == pytest.approx(gamma_SV + 1.0)
+    theta_L, theta_S, theta_SL, theta_SV = corner.vectorial_soft_limit(theta_Y, gamma_SV)
+    psi = math.pi + theta_SL - theta_L
+    V = corner.corner_force(psi, theta_SL, theta_SV, gamma_wet, gamma_dry)
+    assert abs(V[1]) < 1e-12
+    assert math.tan(theta_SV) / math.tan(theta_SL) == pytest.approx(
+        math.sqrt(gamma_wet / gamma_dry), rel=1e-12)
+    assert theta_L == pytest.approx(float(wedge.liquid_angle(theta_S, theta_Y)), abs=1e-14)
+    assert theta_S == pytest.approx(math.pi - theta_SL - theta_SV, abs=1e-14)
+
+
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (0.96, 3.0), (2.0, 1.0)])
+def test_normal_soft_limit_is_neumanns_triangle(theta_Y, gamma_SV):
+    """(C3): with normal transmission the corner force vanishes altogether."""
+    theta_L, theta_S, theta_SL, theta_SV = corner.normal_soft_limit(theta_Y, gamma_SV)
+    gamma_wet, gamma_dry = corner.effective_tensions(theta_Y, gamma_SV, "normal")
+    V = corner.corner_force(math.pi + theta_SL - theta_L, theta_SL, theta_SV, gamma_wet,
+                            gamma_dry)
+    assert np.max(np.abs(V)) < 1e-12
+    assert math.tan(theta_SV) / math.tan(theta_SL) == pytest.approx(
+        math.sqrt(gamma_wet / gamma_dry), rel=1e-10)
+
+
+def membrane_slopes(gamma_wet, gamma_dry, softness, distance):
+    """Slopes (wet, dry) at +-distance of a membrane of tensions gamma_wet (x < 0) and
+    gamma_dry on the incompressible half-space under a unit upward line force at x = 0 (the
+    pull of the liquid; the tilts of the ridge it raises are positive):
+    u_z = softness G_zz (f delta + d/dx(Gamma du_z/dx)), small slopes."""
+    s = [0.0]
+    step = 0.25
+    while s[-1] < 2e6:
+        s.append(s[-1] + step)
+        step *= 1.04
+    s = np.array(s)
+    x = np.concatenate([-s[:0:-1], s])
+    n, c = len(x), len(s) - 1
+    G = influence_matrix(x, math.inf, 1.0, ref_length=s[-1])[n:, n:]
+    w = node_weights(x)
+    tension = np.where(0.5 * (x[1:] + x[:-1]) < 0, gamma_wet, gamma_dry) / np.diff(x)
+    T = np.zeros((n, n))
+    inner = np.arange(1, n - 1)
+    T[inner, inner - 1] = tension[:-1] / w[inner]
+    T[inner, inner + 1] = tension[1:] / w[inner]
+    T[inner, inner] = -(tension[:-1] + tension[1:]) / w[inner]
+    load = np.zeros(n)
+    load[c] = 1.0 / w[c]
+    u = np.linalg.solve(np.eye(n) - softness * G @ T, softness * G @ load)
+    wet, dry = np.argmin(np.abs(x + distance)), np.argmin(np.abs(x - distance))
+    return (u[c] - u[wet]) / (-x[wet]), (u[c] - u[dry]) / x[dry]
+
+
+@pytest.mark.parametrize("gamma_wet, gamma_dry", [(2.0, 1.0), (4.0, 1.0), (3.0, 2.0)])
+def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
+    """(C5) on the half-space: a membrane model without DFT gives tan ratio
+    sqrt(Gamma_wet/Gamma_dry) near the line (distance 3 a, elastic length 1e3 a), and the
+    tensions carry the line force."""
+    wet, dry = membrane_slopes(gamma_wet, gamma_dry, 1000.0, 3.0)
+    assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=3e-3)
+    assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
+
+
+@pytest.fixture(scope="module")
+def vectorial_soft_case():
+    """theta_Y = 1.2 on the half-space at softness 1e3 (elastic length ~ 2e3 a)."""
+    problem = CoupledProblem(1.2, 1.0, 1e3, math.inf, PRESETS["default"],
+                             transmission="vectorial")
+    solution = solve_with_continuation(problem, 1e3)
+    assert solution.converged
+    return problem, solution
+
+
+def test_dft_window_traction_equals_the_corner_budget(vectorial_soft_case):
+    """(C2) as conservation: the vertical traction within |x| < X is the LV pull plus the
+    far-field tensions along the faces at X, once F has reached its flat limits."""
+    problem, solution = vectorial_soft_case
+    z = problem.join(solution.angles, solution.u)
+    traction = problem.traction_at(z)
+    P = problem.surface(solution.u)
+    wet, dry = corner.effective_tensions(1.2, 1.0, "vectorial")
+    for X in (10.0, 30.0):
+        V = corner.corner_force(solution.angles[-1], *corner.face_tilts(problem.x, P, X),
+                                wet, dry)
+        assert corner.window_sum(problem.x, traction, X)[1] == pytest.approx(V[1], abs=2e-3)
+
+
+def test_dft_corner_obeys_the_soft_limit(vectorial_soft_case):
+    """Well inside the elastic length the corner is in vertical balance (C4) with the tilts
+    split as (C5), and (C4)-(C5) with the DFT's liquid angle at the corner give its solid
+    angle; the solid angle at a is blunter (the nose)."""
+    problem, solution = vectorial_soft_case
+    P = problem.surface(solution.u)
+    wet, dry = corner.effective_tensions(1.2, 1.0, "vectorial")
+    theta_SL, theta_SV = corner.face_tilts(problem.x, P, 10.0)
+    V = corner.corner_force(solution.angles[-1], theta_SL, theta_SV, wet, dry)
+    assert abs(V[1]) < 0.02
+    assert math.tan(theta_SV) / math.tan(theta_SL) == pytest.approx(corner.tilt_ratio(wet, dry),
+                                                                    rel=0.03)
+    theta_L_c, theta_S_c, _, _ = contact_angles(problem, solution, 10.0, 5.0)
+    limit = corner.vectorial_soft_limit(1.2, 1.0, theta_L=theta_L_c)
+    assert limit[1] == pytest.approx(theta_S_c, abs=0.015)
+    assert contact_angles(problem, solution, 1.0)[1] > theta_S_c + 0.15
+
+
+def test_a_case_records_both_scales_which_agree_on_a_nearly_rigid_solid():
+    """Every elastic DFT case carries the angles at the corner with their chord and error
+    estimates; on a nearly rigid flat solid both scales give Young's angle and a flat solid."""
+    result = solve_case(case_from_mapping({
+        "model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "resolution": "fast",
+        "substrate": {"kind": "elastic", "softness": 1e-3, "h_over_a": 100,
+                      "transmission": "vectorial"}}))
+    values = result.values
+    assert result.converged and values["corner_distance"] == CORNER_DISTANCE
+    assert values["theta_L_at_corner"] == pytest.approx(0.96, abs=2e-3)
+    assert values["theta_L_at_corner"] == pytest.approx(values["theta_L"], abs=1e-3)
+    assert values["theta_S_at_corner"] == pytest.approx(math.pi, abs=1e-3)
+    assert 0.0 <= values["theta_S_at_corner_error"] < 1e-3
+    assert 0.0 <= values["theta_L_at_corner_error"] < 1e-3
