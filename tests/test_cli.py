@@ -13,7 +13,7 @@ from wetsim import wedge
 from wetsim.cli import main
 from wetsim.io import open_case
 
-KEYS = {"theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n"}
+KEYS = {"model", "theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n"}
 
 
 def run_json(capsys, *args):
@@ -47,6 +47,27 @@ def test_soft_limit_is_neumann(capsys):
 def test_vectorial_soft_limit_has_no_vertical_force(capsys):
     out = run_json(capsys, "--theta-y", "0.96", "--softness", "inf", "--transmission", "vectorial")
     assert abs(out["f_z"]) < 1e-12
+
+
+def test_corner_limit_says_what_it_prints_and_balances_the_corner(capsys):
+    """--limit corner: (C4)-(C5) of docs/theory.md section 4.4, named in the output."""
+    paper = run_json(capsys, "--theta-y", "0.96", "--softness", "inf",
+                     "--transmission", "vectorial")
+    out = run_json(capsys, "--theta-y", "0.96", "--softness", "inf", "--transmission",
+                   "vectorial", "--limit", "corner")
+    assert "eq. 4" in paper["model"] and "sqrt(Gamma_wet/Gamma_dry)" in out["model"]
+    assert abs(out["f_z"]) < 1e-12
+    assert math.tan(out["theta_SV"]) / math.tan(out["theta_SL"]) == pytest.approx(math.sqrt(2))
+    assert out["theta_S"] < paper["theta_S"]   # the split tilts close the corner further
+    normal = run_json(capsys, "--theta-y", "0.96", "--softness", "inf", "--limit", "corner")
+    assert normal["theta_S"] == pytest.approx(wedge.neumann_angles(0.96, 1.0)[1], abs=1e-10)
+    assert main(["angles", "--theta-y", "0.96", "--softness", "inf"]) == 0
+    assert capsys.readouterr().out.startswith("# paper eqs. 3-8")
+
+
+def test_corner_limit_needs_the_soft_limit(capsys):
+    assert main(["angles", "--theta-y", "0.96", "--softness", "3", "--limit", "corner"]) == 2
+    assert "--softness inf" in capsys.readouterr().err
 
 
 def test_k_enters_as_k_times_softness(capsys):

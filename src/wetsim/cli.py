@@ -1,6 +1,7 @@
 """Command line: ``wetsim angles`` (analytic model), ``solve`` (a case file), ``plan`` (scenes).
 
     wetsim angles --theta-y 0.96 --gamma-sv 1.0 --softness 1.0 --transmission normal [--k K] [--json]
+    wetsim angles --theta-y 0.96 --softness inf --transmission vectorial --limit corner
     wetsim solve CASE.yaml -o CASE.nc     (a coupled case reports every continuation step)
     wetsim plan SCENE.yaml [SCENE.yaml ...]
 
@@ -19,6 +20,14 @@ from wetsim.scene import ParameterError, case_from_mapping, check_number
 from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
 
 ANGLE_KEYS = ("theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n")
+#: What ``wetsim angles --limit`` prints, in words (the first line of its output, and the
+#: ``model`` of its JSON).
+LIMITS = {
+    "paper": "paper eqs. 3-8 closed by eq. 4 (symmetric ridge theta_SL = theta_SV)",
+    "corner": "corner soft limit, docs/theory.md (C4)-(C5): V_z = 0 (normal: Neumann's "
+              "triangle), tan theta_SV / tan theta_SL = sqrt(Gamma_wet/Gamma_dry), "
+              "vectorial theta_L by eq. 3 at the corner",
+}
 
 
 def _number(text):
@@ -45,6 +54,11 @@ def _parser():
                         help="force transmission model (default normal)")
     angles.add_argument("--k", type=_number, default=FLAMANT_K,
                         help=f"closure prefactor of eq. 4 (default 3/(2 pi) = {FLAMANT_K:.6f})")
+    angles.add_argument("--limit", choices=tuple(LIMITS), default="paper",
+                        help="soft limit (with --softness inf): 'paper', the root of eq. 7 or 8 "
+                             "with a symmetric ridge (default); 'corner', the corner balance "
+                             "V_z = 0 with the tilts split as sqrt(Gamma_wet/Gamma_dry) "
+                             "(docs/theory.md section 4.4)")
     angles.add_argument("--json", action="store_true", help="print one JSON object")
 
     solve = commands.add_parser("solve", help="solve one case file (YAML) and write its netCDF")
@@ -104,16 +118,46 @@ def _angles(args):
                       "transmission": args.transmission},
         "closure_k": args.k,
     }, where="wetsim angles")
-    from wetsim.wedge import solve
-
-    angles = solve(case.theta_Y, case.gamma_SV, case.softness, case.transmission, case.closure_k)
-    values = angles.as_dict()
-    if args.json:
-        print(json.dumps({key: values[key] for key in ANGLE_KEYS}))
+    if args.limit == "corner":
+        values = _corner_limit(case)
     else:
+        from wetsim.wedge import solve
+
+        values = solve(case.theta_Y, case.gamma_SV, case.softness, case.transmission,
+                       case.closure_k).as_dict()
+    if args.json:
+        print(json.dumps({"model": LIMITS[args.limit], **{key: values[key] for key in ANGLE_KEYS}}))
+    else:
+        print(f"# {LIMITS[args.limit]}")
         for key in ANGLE_KEYS:
             unit = "rad" if key.startswith("theta") else "gamma"
             print(f"{key:9s} {values[key]: .10f} {unit}")
+
+
+def _corner_limit(case):
+    """The corner soft limit (docs/theory.md section 4.4) of an analytic case at softness inf:
+    Neumann's angles (normal) or (C4)-(C5) (vectorial); the liquid's force on the corner
+    ``gamma (e_LV + e_wet)`` (C1) in the wet face's frame."""
+    import math
+
+    from wetsim import corner
+
+    if not math.isinf(case.softness):
+        raise ParameterError(f"--limit corner is the soft limit: it needs --softness inf, not "
+                             f"{case.softness:g}")
+    gamma_wet, gamma_dry = corner.effective_tensions(case.theta_Y, case.gamma_SV,
+                                                     case.transmission)
+    if case.transmission == "vectorial":
+        theta_L, theta_S, theta_SL, theta_SV = corner.vectorial_soft_limit(case.theta_Y,
+                                                                           case.gamma_SV)
+    else:
+        theta_L, theta_S, theta_SL, theta_SV = corner.normal_soft_limit(case.theta_Y,
+                                                                        case.gamma_SV)
+    f_z = corner.corner_force(math.pi + theta_SL - theta_L, theta_SL, theta_SV,
+                              gamma_wet, gamma_dry)[1]
+    return {"theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL,
+            "theta_SV": theta_SV, "f_z": float(f_z), "f_t": 1.0 + math.cos(theta_L),
+            "f_n": math.sin(theta_L)}
 
 
 def _solve(args):
