@@ -36,6 +36,17 @@ studies:
       softness: {logspace: [-2, 3, 16]}
       h_over_a: [1000]
       transmission: [normal, vectorial]
+  fig4_half_space:
+    description: the vectorial soft end on the half-space, angles at a and at the corner (docs/theory.md 4.4)
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    substrate:
+      kind: elastic
+      softness: {logspace: [1, 4, 7]}
+      h_over_a: [.inf]
+      transmission: [vectorial]
   fig1:
     description: interface profiles, rigid (a), soft (b) and very soft, gamma/(E h) > 1 (c)
     models: [dft]
@@ -115,7 +126,7 @@ figures:
   fig1_profiles: {studies: [fig1]}
   fig1c_saturation: {studies: [saturation]}
   fig2_liquid_vs_solid_angle: {studies: [fig2, fig4_dft]}
-  fig4_angles_vs_softness: {studies: [fig4, fig4_dft]}
+  fig4_angles_vs_softness: {studies: [fig4, fig4_dft, fig4_half_space]}
 
 tables:
   stress: {studies: [stress_wetting, stress_nonwetting]}

@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from wetsim import tables, wedge
+from wetsim import corner, tables, wedge
 from wetsim.io import status_name
 from wetsim.status import LINEAR_ELASTICITY_LIMIT
 
@@ -370,14 +370,60 @@ def fig4_angles_vs_softness(datasets):
     coupled = [ds for ds in elastic if _has_dft(ds)]
     paragraphs = [
         "Reproduces paper Fig. 4: theta_L and theta_S (darker) against the softness "
-        "gamma/(E a), from Young's law (stiff) to Neumann's law (soft, normal transmission); "
-        "lines: the analytic model (eqs. 3-8 closed by eq. 4), symbols: the coupled "
-        "DFT-elasticity numerics. " + _from(datasets),
+        "gamma/(E a), from Young's law (stiff) to the soft limit; lines: the analytic model "
+        "(eqs. 3-8 closed by eq. 4), symbols: the coupled DFT-elasticity numerics. Left: "
+        "the angles on chords of ``measure_distance`` (the paper's a); right: the DFT "
+        "angles on the faces' chords from ``corner_distance``/2 to ``corner_distance``, "
+        "the corner beyond the solid's nose "
+        "(docs/theory.md section 4.4). Thin lines: Young's angles, Neumann's (the normal "
+        "model's soft limit), the paper's eq. 8 and the corner balance (C4) with the tilts "
+        "split as (C5) and eq. 3 at the corner (the vectorial model's). The corner scale "
+        "exists where the nose (about a) is small against the elastic length gamma/E, that "
+        "is at softness well above 10. " + _from(datasets),
         converged_sentence(outcomes(datasets)),
         limits_sentence(tables.limits(elastic)[1])]
     if coupled:
         paragraphs.append(analytic_sentence(tables.fig4_dft_vs_analytic(coupled)[1]))
+        paragraphs.append(scales_sentence(coupled))
     return _text(paragraphs)
+
+
+def scales_sentence(datasets):
+    """The DFT angles at a and at the corner at the softest converged case of each series,
+    against the soft limits of docs/theory.md section 4.4."""
+    parts = []
+    for ds in datasets:
+        if "theta_S_at_corner" not in ds:
+            continue
+        dft = ds.sel(model="dft")
+        for index in np.ndindex(*(dft.sizes[d] for d in dft.converged.dims if d != "softness")):
+            selection = dict(zip([d for d in dft.converged.dims if d != "softness"], index))
+            series = dft.isel(selection)
+            ok = np.flatnonzero(series.converged.values == 1)
+            if not len(ok):
+                continue
+            case = series.isel(softness=ok[-1])
+            transmission = str(case.transmission.values)
+            theta_Y, gamma_SV = float(case.theta_Y), float(case.gamma_SV)
+            if transmission == "vectorial":
+                paper = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
+                limit = corner.vectorial_soft_limit(theta_Y, gamma_SV)
+                against = (f"eq. 8 gives ({number(paper.theta_L)}, {number(paper.theta_S)}), "
+                           f"the corner balance ({number(limit[0])}, {number(limit[1])})")
+            else:
+                neumann = wedge.neumann_angles(theta_Y, gamma_SV)
+                against = f"Neumann ({number(neumann[0])}, {number(neumann[1])})"
+            parts.append(
+                f"{transmission}, theta_Y = {_value(theta_Y)}, h/a = "
+                f"{_value(float(case.h_over_a))}, softness {_value(float(case.softness))}: "
+                f"(theta_L, theta_S) = ({number(float(case.theta_L))}, "
+                f"{number(float(case.theta_S))}) at a, ({number(float(case.theta_L_at_corner))}"
+                f", {number(float(case.theta_S_at_corner))}) at the corner "
+                f"({_value(float(case.corner_distance) / 2)}-{_value(float(case.corner_distance))}"
+                f" a); {against}")
+    if not parts:
+        return "No converged coupled case to compare the two scales."
+    return "At the softest converged case of each series: " + _sentence(parts)
 
 
 FIGURES = {

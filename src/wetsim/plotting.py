@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wetsim import wedge  # noqa: E402
+from wetsim import corner, wedge  # noqa: E402
 from wetsim.status import LINEAR_ELASTICITY_LIMIT  # noqa: E402
 
 STYLE = {  # (model, transmission) -> line / marker style
@@ -123,9 +123,21 @@ def fig2_liquid_vs_solid_angle(datasets, cases, paths):
 
 
 def fig4_angles_vs_softness(datasets, cases, paths):
-    """Paper Fig. 4: theta_L and theta_S against softness gamma/(E a)."""
-    fig, ax = plt.subplots(figsize=(6.2, 5.6), layout="constrained")
+    """Paper Fig. 4: theta_L and theta_S against softness gamma/(E a), at two scales.
+
+    Left: on chords of ``measure_distance`` (the paper's a); right: the coupled
+    DFT on the faces' chords from ``corner_distance``/2 to ``corner_distance``
+    (the corner beyond the vectorial model's nose, docs/theory.md section 4.4).
+    Both panels carry the analytic model and the soft limits: Neumann's angles
+    (normal transmission), the paper's eq. 8 and the corner balance (C4) with
+    the tilts split by (C5) (vectorial); the right panel also the theta_S that
+    (C4)-(C5) give with the DFT's own liquid angle at the corner, of the softest
+    converged vectorial case.  A half-space series (h/a = inf) among finite
+    layers is drawn with triangles.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(10.4, 6.2), sharey=True, layout="constrained")
     lows, highs = [], []
+    thicknesses = {float(h) for ds in datasets for h in ds.h_over_a.values}
     for ds in datasets:
         finite = ds.sel(softness=ds.softness[np.isfinite(ds.softness) & (ds.softness > 0)])
         lows.append(float(finite.softness.min()))
@@ -134,34 +146,89 @@ def fig4_angles_vs_softness(datasets, cases, paths):
             sub = finite.sel(selection)
             style = _style(selection)
             label = _label(selection, varying)
+            if len(thicknesses) > 1 and "h_over_a" not in varying:
+                label += f", h/a={float(selection['h_over_a']):.3g}"
+            if math.isinf(float(selection["h_over_a"])) and style["marker"] is not None:
+                style = {**style, "marker": "^"}
             x = sub.softness.values
             outside = _outside_linear_elasticity(sub)
-            _plot_series(ax, x, sub.theta_L.values, sub.converged.values, style,
-                         r"$\theta_L$ " + label, outside)
-            _plot_series(ax, x, sub.theta_S.values, sub.converged.values,
-                         {**style, "color": _darker(style["color"])}, r"$\theta_S$ " + label,
-                         outside)
+            suffixes = {"dft": ("", "_at_corner"), "analytic": ("", "")}.get(
+                selection["model"], ("",))
+            for ax, suffix in zip(axes, suffixes):
+                if "theta_L" + suffix not in sub:
+                    continue
+                _plot_series(ax, x, sub["theta_L" + suffix].values, sub.converged.values,
+                             style, r"$\theta_L$ " + label, outside)
+                _plot_series(ax, x, sub["theta_S" + suffix].values, sub.converged.values,
+                             {**style, "color": _darker(style["color"])},
+                             r"$\theta_S$ " + label, outside)
     pairs = {(float(t), float(g)) for ds in datasets
              for t, g in itertools.product(ds.theta_Y.values, ds.gamma_SV.values)}
-    for theta_Y, gamma_SV in sorted(pairs):
-        ax.axhline(theta_Y, color="0.6", lw=0.8, ls=":")
-        ax.axhline(math.pi, color="0.6", lw=0.8, ls=":")
-        ax.annotate("Young", (min(lows), theta_Y), va="bottom", fontsize=7, color="0.4")
-        try:
-            theta_L, theta_S = wedge.neumann_angles(theta_Y, gamma_SV)
-        except ValueError:
-            continue
-        ax.axhline(theta_L, color="C0", lw=0.8, ls=":")
-        ax.axhline(theta_S, color="C0", lw=0.8, ls=":")
-        ax.annotate("Neumann", (max(highs), theta_L), ha="right", va="bottom", fontsize=7,
-                    color="C0")
-    ax.set_xscale("log")
-    ax.set_xlabel(r"softness $\gamma/(E a)$")
-    ax.set_ylabel("angle (rad)")
-    ax.set_title(r"Contact angles from Young ($\gamma/Ea \to 0$) to Neumann ($\gamma/Ea \to \infty$)",
-                 fontsize=10)
-    fig.legend(fontsize=6, ncols=2, loc="outside lower center")
+    for ax in axes:
+        for theta_Y, gamma_SV in sorted(pairs):
+            _soft_limit_lines(ax, theta_Y, gamma_SV, min(lows), max(highs))
+        ax.set_xscale("log")
+        ax.set_xlabel(r"softness $\gamma/(E a)$")
+    for theta_Y, gamma_SV, theta_L in _softest_corner_liquid_angles(datasets):
+        theta_S = corner.vectorial_soft_limit(theta_Y, gamma_SV, theta_L=theta_L)[1]
+        axes[1].axhline(theta_S, color="C3", lw=0.8, ls="--")
+        axes[1].annotate(r"(C4, C5) with the DFT's $\theta_L$", (max(highs), theta_S),
+                         ha="right", va="bottom", fontsize=7, color="C3")
+    axes[0].set_ylabel("angle (rad)")
+    axes[0].set_title(r"at the scale $a$ (chords of measure_distance)", fontsize=9)
+    corner_distance = sorted({float(v) for ds in datasets if "corner_distance" in ds
+                              for v in np.ravel(ds.corner_distance.values) if np.isfinite(v)})
+    distance = ", ".join(f"{d / 2:g} to {d:g}" for d in corner_distance) or "-"
+    axes[1].set_title(rf"at the corner scale (DFT: chords from {distance} $a$)", fontsize=9)
+    fig.suptitle(r"Contact angles from Young ($\gamma/Ea \to 0$) to the soft limit "
+                 r"($\gamma/Ea \to \infty$)", fontsize=10)
+    handles, labels = axes[0].get_legend_handles_labels()
+    seen = dict(zip(labels, handles))
+    for handle, label in zip(*axes[1].get_legend_handles_labels()):
+        seen.setdefault(label, handle)
+    fig.legend(seen.values(), seen.keys(), fontsize=6, ncols=3, loc="outside lower center")
     _save(fig, paths)
+
+
+def _softest_corner_liquid_angles(datasets):
+    """``(theta_Y, gamma_SV, theta_L_at_corner)`` of the softest converged vectorial DFT case
+    of each (theta_Y, gamma_SV), preferring the half-space (no layer saturation)."""
+    best = {}
+    for ds in datasets:
+        if "theta_L_at_corner" not in ds or "dft" not in ds.model.values \
+                or "vectorial" not in ds.transmission.values:
+            continue
+        sub = ds.sel(model="dft", transmission="vectorial")
+        for index in np.ndindex(sub.converged.shape):
+            case = sub.isel(dict(zip(sub.converged.dims, index)))
+            if int(case.converged) != 1:
+                continue
+            key = (float(case.theta_Y), float(case.gamma_SV))
+            rank = (math.isinf(float(case.h_over_a)), float(case.softness))
+            if key not in best or rank > best[key][0]:
+                best[key] = (rank, float(case.theta_L_at_corner))
+    return [(*key, value[1]) for key, value in sorted(best.items())]
+
+
+def _soft_limit_lines(ax, theta_Y, gamma_SV, low, high):
+    """Young's angles, and the soft limits: Neumann (normal), eq. 8 and the corner balance
+    with the split tilts and eq. 3 at the corner (vectorial), as thin horizontal lines."""
+    ax.axhline(theta_Y, color="0.6", lw=0.8, ls=":")
+    ax.axhline(math.pi, color="0.6", lw=0.8, ls=":")
+    ax.annotate("Young", (low, theta_Y), va="bottom", fontsize=7, color="0.4")
+    lines = []
+    try:
+        lines.append(("Neumann", wedge.neumann_angles(theta_Y, gamma_SV), "C0", ":", "bottom"))
+    except ValueError:
+        pass
+    paper = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
+    lines.append(("eq. 8", (paper.theta_L, paper.theta_S), "C3", ":", "top"))
+    lines.append(("(C4, C5), eq. 3", corner.vectorial_soft_limit(theta_Y, gamma_SV)[:2],
+                  "C3", "-.", "bottom"))
+    for name, angles, color, ls, va in lines:
+        for value in angles:
+            ax.axhline(value, color=color, lw=0.8, ls=ls)
+        ax.annotate(name, (high, angles[0]), ha="right", va=va, fontsize=7, color=color)
 
 
 def fig1_profiles(datasets, cases, paths):
