@@ -26,7 +26,8 @@ import wetsim
 from wetsim import io, provenance
 from wetsim.cli import StepPrinter
 from wetsim.continuation import ContinuationStep
-from wetsim.provenance import SOLVER_ENTRIES, code_hash, imported_modules, solver_modules
+from wetsim.provenance import (SOLVER_ENTRIES, code_hash, imported_modules, solver_modules,
+                               source_hash)
 from wetsim.scene import case_from_mapping
 from wetsim.solver import solve_case
 
@@ -180,3 +181,18 @@ def test_a_change_of_code_changes_the_hash_of_the_solvers_that_run_it(package_co
         handle.write("\n# a change\n")
     after = {solver: code_hash.__wrapped__(solver, package_copy) for solver in SOLVER_ENTRIES}
     assert {solver for solver in SOLVER_ENTRIES if before[solver] != after[solver]} == changed
+
+
+@pytest.mark.parametrize("module, redrawn", [
+    ("plotting", {"figure"}), ("tables", {"figure", "table"}),  # captions draw on tables
+    ("captions", {"figure", "table"}),
+    ("elastic", set()),
+])
+def test_a_change_of_drawing_code_redraws_the_figures_or_tables(package_copy, module, redrawn):
+    """The figure and table rules' rerun trigger (wetsim.provenance.source_hash)."""
+    entries = {"figure": ("plotting", "captions"), "table": ("tables", "captions")}
+    before = {kind: source_hash(names, package_copy) for kind, names in entries.items()}
+    with open(package_copy / f"{module}.py", "a") as handle:
+        handle.write("\n# a change\n")
+    after = {kind: source_hash(names, package_copy) for kind, names in entries.items()}
+    assert {kind for kind in entries if before[kind] != after[kind]} == redrawn

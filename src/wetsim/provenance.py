@@ -74,13 +74,26 @@ def solver_modules(solver, package=PACKAGE):
     return sorted(names)
 
 
+def _source_digest(names, package):
+    """SHA-256 (16 hex digits) of the source of the modules ``names``, in order."""
+    digest = hashlib.sha256()
+    for name in names:
+        digest.update(name.encode() + b"\0" + (package / f"{name}.py").read_bytes() + b"\0")
+    return digest.hexdigest()[:16]
+
+
 @functools.cache
 def code_hash(solver, package=PACKAGE):
     """SHA-256 (16 hex digits) of the source of :func:`solver_modules` of ``solver``."""
-    digest = hashlib.sha256()
-    for name in solver_modules(solver, package):
-        digest.update(name.encode() + b"\0" + (package / f"{name}.py").read_bytes() + b"\0")
-    return digest.hexdigest()[:16]
+    return _source_digest(solver_modules(solver, package), package)
+
+
+def source_hash(entries, package=PACKAGE):
+    """SHA-256 (16 hex digits) of the source of the modules ``entries`` and of every wetsim
+    module they import: the rerun trigger of the figures (``plotting``, ``captions``) and
+    tables (``tables``, ``captions``), so that a change of how they are drawn redraws them."""
+    names = set().union(*(imported_modules(entry, package) for entry in entries))
+    return _source_digest(sorted(names), package)
 
 
 def case_hash(identity):

@@ -5,7 +5,7 @@ import yaml
 
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
-from wetsim.provenance import code_hash
+from wetsim.provenance import code_hash, source_hash
 from wetsim.scene import ParameterError
 from wetsim.scenes import load_scene
 from wetsim.study import expand_config, time_limits
@@ -55,6 +55,12 @@ ANALYTIC_RUNTIME = 2
 # that code reruns the cases of that solver, and only those.
 def solver_code(case_id):
     return code_hash(ALL_CASES[case_id].solver)
+
+
+# A figure or a table depends on the source that draws it: a change of that code redraws
+# every figure (or table), and reruns no case.
+DRAWING_CODE = {"figure": source_hash(("plotting", "captions")),
+                "table": source_hash(("tables", "captions"))}
 
 
 wildcard_constraints:

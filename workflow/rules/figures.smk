@@ -16,6 +16,8 @@ rule figure:
         caption="results/figures/{figure}.caption.rst",
     params:
         figure=lambda wildcards: wildcards.figure,
+        # redrawn when the drawing code changes (wetsim.provenance.source_hash)
+        code=DRAWING_CODE["figure"],
     wildcard_constraints:
         figure="|".join(FIGURES) or "(?!)",
     log:
@@ -40,6 +42,7 @@ rule scene_figure:
         caption="results/scenes/{scene}/{figure}.caption.rst",
     params:
         figure=lambda wildcards: SCENE_FIGURE_FUNCTIONS[wildcards.figure],
+        code=DRAWING_CODE["figure"],
     wildcard_constraints:
         scene=SCENE.name if SCENE else "(?!)",
         figure="|".join(SCENE_FIGURES) or "(?!)",

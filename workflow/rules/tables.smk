@@ -12,6 +12,7 @@ rule table:
         caption="results/tables/{table}.caption.rst",
     params:
         table=lambda wildcards: wildcards.table,
+        code=DRAWING_CODE["table"],
     wildcard_constraints:
         table="|".join(TABLES) or "(?!)",
     log:
@@ -32,6 +33,7 @@ rule scene_cases:
         caption="results/scenes/{scene}/cases.caption.rst",
     params:
         table="cases",
+        code=DRAWING_CODE["table"],
     wildcard_constraints:
         scene=SCENE.name if SCENE else "(?!)",
     log:
