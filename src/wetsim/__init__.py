@@ -9,4 +9,4 @@ Units: lengths in the molecular cut-off ``a``, tensions in the
 liquid-vapour tension ``gamma``, angles in radians.
 """
 
-__version__ = "0.5.0"
+__version__ = "0.6.0"
