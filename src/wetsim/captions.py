@@ -392,35 +392,25 @@ def scales_sentence(datasets):
     """The DFT angles at a and at the corner at the softest converged case of each series,
     against the soft limits of docs/theory.md section 4.4."""
     parts = []
-    for ds in datasets:
-        if "theta_S_at_corner" not in ds:
-            continue
-        dft = ds.sel(model="dft")
-        for index in np.ndindex(*(dft.sizes[d] for d in dft.converged.dims if d != "softness")):
-            selection = dict(zip([d for d in dft.converged.dims if d != "softness"], index))
-            series = dft.isel(selection)
-            ok = np.flatnonzero(series.converged.values == 1)
-            if not len(ok):
-                continue
-            case = series.isel(softness=ok[-1])
-            transmission = str(case.transmission.values)
-            theta_Y, gamma_SV = float(case.theta_Y), float(case.gamma_SV)
-            if transmission == "vectorial":
-                paper = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
-                limit = corner.vectorial_soft_limit(theta_Y, gamma_SV)
-                against = (f"eq. 8 gives ({number(paper.theta_L)}, {number(paper.theta_S)}), "
-                           f"the corner balance ({number(limit[0])}, {number(limit[1])})")
-            else:
-                neumann = wedge.neumann_angles(theta_Y, gamma_SV)
-                against = f"Neumann ({number(neumann[0])}, {number(neumann[1])})"
-            parts.append(
-                f"{transmission}, theta_Y = {_value(theta_Y)}, h/a = "
-                f"{_value(float(case.h_over_a))}, softness {_value(float(case.softness))}: "
-                f"(theta_L, theta_S) = ({number(float(case.theta_L))}, "
-                f"{number(float(case.theta_S))}) at a, ({number(float(case.theta_L_at_corner))}"
-                f", {number(float(case.theta_S_at_corner))}) at the corner "
-                f"({_value(float(case.corner_distance) / 2)}-{_value(float(case.corner_distance))}"
-                f" a); {against}")
+    for selection, case in tables.softest_corner_cases(datasets):
+        transmission = str(selection["transmission"])
+        theta_Y, gamma_SV = float(selection["theta_Y"]), float(selection["gamma_SV"])
+        if transmission == "vectorial":
+            paper = wedge.solve(theta_Y, gamma_SV, math.inf, "vectorial")
+            limit = corner.vectorial_soft_limit(theta_Y, gamma_SV)
+            against = (f"eq. 8 gives ({number(paper.theta_L)}, {number(paper.theta_S)}), "
+                       f"the corner balance ({number(limit[0])}, {number(limit[1])})")
+        else:
+            neumann = wedge.neumann_angles(theta_Y, gamma_SV)
+            against = f"Neumann ({number(neumann[0])}, {number(neumann[1])})"
+        distance = float(case.corner_distance)
+        parts.append(
+            f"{transmission}, theta_Y = {_value(theta_Y)}, h/a = "
+            f"{_value(float(selection['h_over_a']))}, softness {_value(float(case.softness))}: "
+            f"(theta_L, theta_S) = ({number(float(case.theta_L))}, "
+            f"{number(float(case.theta_S))}) at a, ({number(float(case.theta_L_at_corner))}, "
+            f"{number(float(case.theta_S_at_corner))}) at the corner ({_value(distance / 2)}-"
+            f"{_value(distance)} a); {against}")
     if not parts:
         return "No converged coupled case to compare the two scales."
     return "At the softest converged case of each series: " + _sentence(parts)

@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wetsim import corner, wedge  # noqa: E402
+from wetsim import corner, tables, wedge  # noqa: E402
 from wetsim.status import LINEAR_ELASTICITY_LIMIT  # noqa: E402
 
 STYLE = {  # (model, transmission) -> line / marker style
@@ -194,19 +194,13 @@ def _softest_corner_liquid_angles(datasets):
     """``(theta_Y, gamma_SV, theta_L_at_corner)`` of the softest converged vectorial DFT case
     of each (theta_Y, gamma_SV), preferring the half-space (no layer saturation)."""
     best = {}
-    for ds in datasets:
-        if "theta_L_at_corner" not in ds or "dft" not in ds.model.values \
-                or "vectorial" not in ds.transmission.values:
+    for selection, case in tables.softest_corner_cases(datasets):
+        if selection["transmission"] != "vectorial":
             continue
-        sub = ds.sel(model="dft", transmission="vectorial")
-        for index in np.ndindex(sub.converged.shape):
-            case = sub.isel(dict(zip(sub.converged.dims, index)))
-            if int(case.converged) != 1:
-                continue
-            key = (float(case.theta_Y), float(case.gamma_SV))
-            rank = (math.isinf(float(case.h_over_a)), float(case.softness))
-            if key not in best or rank > best[key][0]:
-                best[key] = (rank, float(case.theta_L_at_corner))
+        key = (float(selection["theta_Y"]), float(selection["gamma_SV"]))
+        rank = (math.isinf(float(selection["h_over_a"])), float(case.softness))
+        if key not in best or rank > best[key][0]:
+            best[key] = (rank, float(case.theta_L_at_corner))
     return [(*key, value[1]) for key, value in sorted(best.items())]
 
 

@@ -30,6 +30,18 @@ def _elastic_series(ds):
             yield selection, series
 
 
+def softest_corner_cases(datasets):
+    """``(selection, case)``: the softest converged case of every coupled DFT softness series
+    that records the angles at the corner scale (docs/theory.md section 4.4)."""
+    for ds in datasets:
+        if "theta_L_at_corner" not in ds:
+            continue
+        for selection, series in _elastic_series(ds):
+            converged = np.flatnonzero(series.converged.values == 1)
+            if selection["model"] == "dft" and len(converged):
+                yield selection, series.isel(softness=converged[-1])
+
+
 def limits(datasets):
     """Each model against the exact limits at both ends of its softness grid.
 
