@@ -41,7 +41,9 @@ studies:
     models: [dft]
     theta_Y: [0.96]
     gamma_SV: [1.0]
-    resolution: default
+    # the solid (10 interface extents on the half-space) reaches 10 elastic lengths
+    # gamma_wet/E at softness 1e4: the split of the corner's tilts is set at that scale
+    resolution: {preset: default, extent: 20000}
     substrate:
       kind: elastic
       softness: {logspace: [1, 4, 7]}
