@@ -11,6 +11,7 @@ and its allowed range.
 
 import argparse
 import json
+import math
 import sys
 
 import yaml
@@ -138,8 +139,6 @@ def _corner_limit(case):
     """The corner soft limit (docs/theory.md section 4.4) of an analytic case at softness inf:
     Neumann's angles (normal) or (C4)-(C5) (vectorial); the liquid's force on the corner
     ``gamma (e_LV + e_wet)`` (C1) in the wet face's frame."""
-    import math
-
     from wetsim import corner
 
     if not math.isinf(case.softness):

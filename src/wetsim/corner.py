@@ -25,7 +25,7 @@ angle of the far liquid-vapour ray (from +x, counter-clockwise).
   ``Gamma_dry`` on an elastic foundation tilt as
   ``tan theta_SV / tan theta_SL = sqrt(Gamma_wet / Gamma_dry)`` (exact for a
   local foundation; the half-space's membrane problem gives it to 0.2 % at
-  distances below 1e-3 of the elastic length, tests/test_corner.py).
+  3 a from the line with the elastic length 1e3 a, tests/test_corner.py).
 """
 
 import math
@@ -118,7 +118,7 @@ def normal_soft_limit(theta_Y, gamma_SV):
 
 
 def window_sum(x, values, half_width):
-    """Trapezoidal integral of nodal ``values`` (per unit x) over ``|x| <= half_width``."""
+    """Trapezoidal integral of nodal ``values`` (N, k), per unit x, over ``|x| <= half_width``."""
     inside = np.abs(x) <= half_width
     xs, vs = x[inside], values[inside]
     return 0.5 * np.sum(np.diff(xs)[:, None] * (vs[1:] + vs[:-1]), axis=0)
