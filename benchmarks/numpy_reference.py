@@ -285,7 +285,7 @@ def coupled_residual(problem, z):
     # interface nodes from the contact line P[c]; the liquid is bounded by the wet solid
     # (in along -x) and the interface (out along the far ray); the solid by the whole surface
     # (in along +x, out along -x)
-    steps = problem.lv_steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])])
+    steps = problem.free.steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])])
     lv = P[c] + np.vstack([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
     far = np.array([math.cos(angles[-1]), math.sin(angles[-1])])
     liquid = _Boundary(np.vstack([P[:c + 1], lv[1:]]), [-1.0, 0.0], far)

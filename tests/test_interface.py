@@ -173,3 +173,36 @@ def test_newton_says_why_it_stopped(jacobian, deadline, stop):
     result = newton(lambda z: z ** 2 - 2.0, jacobian, [1.0], 1e-12, 8, (1, 1e-3),
                     deadline=deadline)
     assert result[4] == stop and not result[1] <= 1e-12
+
+
+def test_free_interface_chain_rule_matches_finite_differences():
+    """FreeInterface.angle_derivatives: derivatives with respect to the nodes 1..N become
+    derivatives with respect to the segment angles and the origin (docs/theory.md 2.4)."""
+    from wetsim.interface import FreeInterface
+
+    rng = np.random.default_rng(5)
+    free = FreeInterface(rng.uniform(0.05, 0.5, 12))
+    angles = rng.uniform(0.5, 2.5, free.n_unknowns)
+    origin = np.array([0.3, -0.2])
+    weights = rng.standard_normal((3, free.n_unknowns - 1, 2))
+
+    def quantities(origin, angles):     # three smooth functions of the nodes 1..N
+        nodes = free.nodes(origin, angles)[1:]
+        return np.einsum("qjk,jk->q", weights, nodes ** 2)
+
+    nodes = free.nodes(origin, angles)[1:]
+    d_dx, d_dz = 2 * weights[:, :, 0] * nodes[:, 0], 2 * weights[:, :, 1] * nodes[:, 1]
+    d_angles, d_x, d_z = free.angle_derivatives(d_dx, d_dz, angles)
+    step = 1e-6
+    for k in range(free.n_unknowns - 1):
+        ahead, behind = angles.copy(), angles.copy()
+        ahead[k] += step
+        behind[k] -= step
+        numeric = (quantities(origin, ahead) - quantities(origin, behind)) / (2 * step)
+        assert np.allclose(d_angles[:, k], numeric, rtol=1e-7, atol=1e-8)
+    for axis, analytic in ((0, d_x), (1, d_z)):
+        shift = np.zeros(2)
+        shift[axis] = step
+        numeric = (quantities(origin + shift, angles) - quantities(origin - shift, angles)) / (
+            2 * step)
+        assert np.allclose(analytic, numeric, rtol=1e-7, atol=1e-8)

@@ -42,8 +42,8 @@ import numpy as np
 from wetsim import geometry
 from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
 from wetsim.elastic import influence_matrix
-from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, LiquidInterface, SolidShape,
-                              sampled_angles)
+from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, FreeInterface, LiquidInterface,
+                              SolidShape, liquid_vapour_equation)
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
 from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
@@ -123,7 +123,7 @@ class CoupledProblem:
         self.softness = softness
         self.resolution = resolution
         dft_extent = resolution.dft_extent
-        self.lv_steps = np.diff(resolution.arclengths())
+        self.free = FreeInterface(np.diff(resolution.arclengths()))
         if math.isinf(h_over_a):
             extent = HALF_SPACE_EXTENT * resolution.extent
         else:
@@ -138,7 +138,7 @@ class CoupledProblem:
         self.dft = (np.abs(self.x) <= dft_extent) & (spacing <= DFT_MAX_SPACING)
         self.tension = np.where(self.wet, self.gamma_SL, gamma_SV)
         self.G = influence_matrix(self.x, h_over_a, 1.0, ref_length=extent)
-        self.n_angles = len(self.lv_steps) + 1
+        self.n_angles = self.free.n_unknowns
         self.n_solid = len(self.x)
         self.field = np.abs(self.x) <= max(NEAR_FIELD_EXTENT, dft_extent)
         self.depth = np.abs(self.x) <= max(DEPTH_EXTENT, dft_extent)
@@ -256,8 +256,7 @@ class CoupledProblem:
         if self._fields is not None and np.array_equal(self._fields[0], z):
             return self._fields[1]
         angles, u, P, lv, liquid, solid = self.state(z)
-        r_L = (domain_integral(liquid, lv) + self.beta * domain_integral(solid, lv)
-               - FLAT_BOUNDARY_POTENTIAL)
+        r_L = liquid_vapour_equation(liquid, solid, lv, self.beta)
         sigma = self.stress(P, liquid, solid)
         F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
         fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F)
@@ -334,14 +333,11 @@ class CoupledProblem:
 
         # chain rule to the unknowns
         jac = np.zeros((nl + 1 + 2 * ns, self.n_angles + 2 * ns))
-        lv_x, lv_z = rows_x[:, ns:], rows_z[:, ns:]
-        tail_x = np.cumsum(lv_x[:, ::-1], axis=1)[:, ::-1]
-        tail_z = np.cumsum(lv_z[:, ::-1], axis=1)[:, ::-1]
-        seg = angles[:-1]
-        jac[:, :nl] = self.lv_steps * (-np.sin(seg) * tail_x + np.cos(seg) * tail_z)
+        jac[:, :nl], origin_x, origin_z = self.free.angle_derivatives(
+            rows_x[:, ns:], rows_z[:, ns:], angles)
         solid_x, solid_z = rows_x[:, :ns].copy(), rows_z[:, :ns].copy()
-        solid_x[:, self.c] += tail_x[:, 0]          # the interface hangs on the contact line
-        solid_z[:, self.c] += tail_z[:, 0]
+        solid_x[:, self.c] += origin_x              # the interface hangs on the contact line
+        solid_z[:, self.c] += origin_z
         if self.horizontal_displacement:
             jac[:, self.n_angles:self.n_angles + ns] = solid_x
         jac[:, self.n_angles + ns:] = solid_z
@@ -483,11 +479,11 @@ class CoupledProblem:
     def sampled(self, other, z):
         """The state of this problem nearest to the state ``z`` of ``other``, the same case
         at another resolution (a starting guess for Newton): the interface resampled at
-        this problem's arclengths (:func:`wetsim.interface.sampled_angles`), the
+        this problem's arclengths (:meth:`wetsim.interface.FreeInterface.sampled`), the
         displacement linearly at its solid nodes."""
         angles, u = other.split(z)
         u_here = np.column_stack([np.interp(self.x, other.x, u[:, k]) for k in range(2)])
-        return self.join(sampled_angles(angles, other.lv_steps, self.lv_steps), u_here)
+        return self.join(self.free.sampled(angles, other.free), u_here)
 
     def rigid_start(self):
         """Initial state: the equilibrium interface on the undeformed solid, u = 0."""

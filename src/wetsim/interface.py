@@ -21,7 +21,11 @@ included) and a backtracking line search.
 
 The solid enters only through its shape (:class:`SolidShape`): this
 module is the capillary effect "DFT on a given solid", reused by the
-coupled elastic solver.
+coupled elastic solver.  :class:`FreeInterface` is the geometry that every
+free interface shares (nodes from segment angles, the chain rule to those
+angles and to the point it hangs from) and :func:`liquid_vapour_equation`
+the DFT equation of the liquid-vapour interface; both solvers build on
+them.
 """
 
 import math
@@ -86,6 +90,58 @@ class SolidShape:
         return geometry.angle_of(first)
 
 
+@dataclass(frozen=True, eq=False)
+class FreeInterface:
+    """A free interface hung from a point (docs/theory.md section 2.4): segments of fixed
+    arclengths ``steps`` whose directions are unknowns, then a straight ray of unknown
+    direction.  The unknowns are ``angles``: the segment directions, then the ray's (rad).
+
+    The geometry that every free interface shares, whatever equation it obeys: its nodes,
+    and the chain rule from derivatives with respect to its nodes to derivatives with
+    respect to its angles and to the point it hangs from.
+    """
+
+    steps: np.ndarray
+
+    @property
+    def n_unknowns(self):
+        return len(self.steps) + 1
+
+    def nodes(self, origin, angles):
+        """Nodes from ``origin`` along the segment directions ``angles[:-1]``."""
+        segment_angles = angles[:-1]
+        steps = self.steps[:, None] * np.column_stack([np.cos(segment_angles),
+                                                       np.sin(segment_angles)])
+        return origin + np.concatenate([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
+
+    def angle_derivatives(self, d_dx, d_dz, angles):
+        """``(d/d segment angles, d/d origin_x, d/d origin_z)`` of quantities whose
+        derivatives with respect to the nodes 1..N are the columns of ``d_dx``, ``d_dz``:
+        node j moves with every segment k < j (the columns summed from the far end), and
+        the whole interface with its origin."""
+        tail_x = np.cumsum(d_dx[:, ::-1], axis=1)[:, ::-1]
+        tail_z = np.cumsum(d_dz[:, ::-1], axis=1)[:, ::-1]
+        segment_angles = angles[:-1]
+        return (self.steps * (-np.sin(segment_angles) * tail_x
+                              + np.cos(segment_angles) * tail_z), tail_x[:, 0], tail_z[:, 0])
+
+    def straight(self, angle):
+        """Angles of a straight interface in the direction ``angle``."""
+        return np.full(self.n_unknowns, angle)
+
+    def sampled(self, angles, other):
+        """``angles`` of the interface ``other`` (another resolution) resampled on this one's
+        arclengths (:func:`sampled_angles`)."""
+        return sampled_angles(angles, other.steps, self.steps)
+
+
+def liquid_vapour_equation(liquid, solid, points, beta, dp=0.0):
+    """``I_L + beta I_S - 8/3 + dp`` at ``points``: zero on the liquid-vapour interface
+    (docs/theory.md section 2.3), ``liquid`` and ``solid`` the domains' boundaries."""
+    return (domain_integral(liquid, points) + beta * domain_integral(solid, points)
+            - FLAT_BOUNDARY_POTENTIAL + dp)
+
+
 def sampled_angles(angles, steps, new_steps):
     """Directions (segments, then the far ray) of the interface ``angles`` on arclength
     ``steps``, resampled on ``new_steps`` (a starting guess at another resolution).
@@ -137,16 +193,16 @@ class LiquidInterface:
         self.solid = solid
         self.resolution = resolution
         self.dp = dp
-        self.steps = np.diff(resolution.arclengths())
+        self.free = FreeInterface(np.diff(resolution.arclengths()))
         self.solid_boundary = solid.boundary()
+
+    @property
+    def steps(self):
+        return self.free.steps
 
     def nodes(self, angles):
         """Interface nodes from segment directions ``angles[:-1]`` (the last entry is the ray)."""
-        segment_angles = angles[:-1]
-        steps = self.steps[:, None] * np.column_stack([np.cos(segment_angles),
-                                                       np.sin(segment_angles)])
-        return self.solid.contact_line + np.concatenate([np.zeros((1, 2)),
-                                                         np.cumsum(steps, axis=0)])
+        return self.free.nodes(self.solid.contact_line, angles)
 
     def liquid(self, angles):
         """Interface nodes and the liquid's boundary for ``angles``."""
@@ -156,8 +212,7 @@ class LiquidInterface:
     def residual(self, angles):
         """``I_L + beta I_S - 8/3 + dp`` at every interface node."""
         lv, liquid = self.liquid(angles)
-        return (domain_integral(liquid, lv) + self.beta * domain_integral(self.solid_boundary, lv)
-                - FLAT_BOUNDARY_POTENTIAL + self.dp)
+        return liquid_vapour_equation(liquid, self.solid_boundary, lv, self.beta, self.dp)
 
     def jacobian(self, angles):
         """d residual / d angles, exact (:mod:`wetsim.domain` boundary-motion derivatives).
@@ -175,19 +230,14 @@ class LiquidInterface:
         diagonal = np.arange(len(lv))
         d_dx[diagonal, diagonal] += moving[:, 0]
         d_dz[diagonal, diagonal] += moving[:, 1]
-        # node j moves with every segment k <= j: sum the node columns from the far end
-        tail_x = np.cumsum(d_dx[:, :0:-1], axis=1)[:, ::-1]
-        tail_z = np.cumsum(d_dz[:, :0:-1], axis=1)[:, ::-1]
-        segment_angles = angles[:-1]
         jac = np.empty((len(lv), len(angles)))
-        jac[:, :-1] = self.steps * (-np.sin(segment_angles) * tail_x
-                                    + np.cos(segment_angles) * tail_z)
+        jac[:, :-1] = self.free.angle_derivatives(d_dx[:, 1:], d_dz[:, 1:], angles)[0]
         jac[:, -1] = ray_turn_derivative(liquid, lv)
         return jac
 
     def straight(self, theta_L):
         """Initial guess: a straight interface at angle ``theta_L`` from the wet solid."""
-        return np.full(len(self.steps) + 1, self.solid.wet_angle() - theta_L)
+        return self.free.straight(self.solid.wet_angle() - theta_L)
 
     def solve(self, initial_angles, deadline=None):
         """Newton with backtracking from ``initial_angles``; never raises on non-convergence.

@@ -22,7 +22,7 @@ from wetsim import geometry, wedge
 from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
-from wetsim.interface import LiquidInterface, SolidShape, sampled_angles
+from wetsim.interface import LiquidInterface, SolidShape
 from wetsim.scene import Case
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.stress import surface_force
@@ -119,7 +119,7 @@ def _rigid_interface(case, resolution, deadline, near=None):
     if near is None:
         start = problem.straight(float(wedge.liquid_angle(case.substrate_angle, case.theta_Y)))
     else:
-        start = sampled_angles(near[1].angles, near[0].steps, problem.steps)
+        start = problem.free.sampled(near[1].angles, near[0].free)
     return problem, problem.solve(start, deadline)
 
 
