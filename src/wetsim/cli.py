@@ -152,7 +152,7 @@ def _corner_limit(case):
     else:
         theta_L, theta_S, theta_SL, theta_SV = corner.normal_soft_limit(case.theta_Y,
                                                                         case.gamma_SV)
-    f_z = corner.corner_force(math.pi + theta_SL - theta_L, theta_SL, theta_SV,
+    f_z = corner.corner_force(corner.liquid_direction(theta_L, theta_SL), theta_SL, theta_SV,
                               gamma_wet, gamma_dry)[1]
     return {"theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL,
             "theta_SV": theta_SV, "f_z": float(f_z), "f_t": 1.0 + math.cos(theta_L),

@@ -19,8 +19,9 @@ angle of the far liquid-vapour ray (from +x, counter-clockwise).
   horizontal load, so when elasticity no longer resists (the window well
   inside gamma/E) the vertical part vanishes, ``V_z = 0``.  With normal
   transmission ``V_x = 0`` too (Neumann's triangle).  With vectorial
-  transmission ``V_x = -gamma (1 + cos theta_Y)`` stays, carried by the
-  bulk, and ``V_z = 0`` is one equation for the two tilts.
+  transmission a ``V_x`` stays (``-gamma (1 + cos theta_Y)`` on a flat
+  solid), carried by the bulk, and ``V_z = 0`` is one equation for the two
+  tilts.
 * **Split of the tilt** (C5): faces of tensions ``Gamma_wet`` and
   ``Gamma_dry`` on an elastic foundation tilt as
   ``tan theta_SV / tan theta_SL = sqrt(Gamma_wet / Gamma_dry)`` (exact for a
@@ -57,6 +58,12 @@ def corner_force(psi, theta_SL, theta_SV, gamma_wet, gamma_dry):
     return e_lv + gamma_wet * e_wet + gamma_dry * e_dry
 
 
+def liquid_direction(theta_L, theta_SL):
+    """Direction angle ``psi`` of the far liquid-vapour ray at the liquid angle ``theta_L``
+    against a wet face tilted by ``theta_SL``."""
+    return math.pi + theta_SL - theta_L
+
+
 def tilt_ratio(gamma_wet, gamma_dry):
     """``tan theta_SV / tan theta_SL = sqrt(Gamma_wet / Gamma_dry)`` (C5)."""
     return math.sqrt(gamma_wet / gamma_dry)
@@ -74,7 +81,7 @@ def vertical_balance_root(theta_L_of_solid_angle, gamma_wet, gamma_dry, ratio):
     def vertical(theta_SL):
         theta_SV = dry_tilt(theta_SL, ratio)
         theta_L = theta_L_of_solid_angle(math.pi - theta_SL - theta_SV)
-        return corner_force(math.pi + theta_SL - theta_L, theta_SL, theta_SV,
+        return corner_force(liquid_direction(theta_L, theta_SL), theta_SL, theta_SV,
                             gamma_wet, gamma_dry)[1]
 
     upper = math.atan(math.tan(MAX_TILT) / max(1.0, ratio))
