@@ -48,7 +48,7 @@ import kernel_split  # noqa: E402
 from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
 from tracing import Tracer  # noqa: E402
 
-from wetsim import continuation, coupled, domain, elastic, interface, newton, solver  # noqa: E402
+from wetsim import assembly, continuation, coupled, domain, elastic, newton, solver  # noqa: E402
 from wetsim.coupled import DEPTH_RULE, CoupledProblem  # noqa: E402
 from wetsim.interface import LiquidInterface  # noqa: E402
 from wetsim.scene import case_from_mapping  # noqa: E402
@@ -58,7 +58,7 @@ KERNELS = ("_integral_kernel", "_gradient_kernel", "_vertex_derivative_kernel",
            "_ray_turn_kernel", "_comoving_kernel", "_solid_angle_kernel")
 KERNEL_NAMES = {f"domain.{k}" for k in KERNELS} | {"elastic._assemble"}
 COUPLED_METHODS = ("__init__", "residual", "jacobian", "fields", "state", "stress", "traction",
-                   "depth_field", "vectorial_part", "normals", "_point_derivatives",
+                   "depth_field", "vectorial_part", "normals",
                    "_local_stress_derivatives", "_vectorial_derivatives", "_depth_derivatives",
                    "_normal_derivatives", "_ray_column", "rigid_start")
 
@@ -120,7 +120,8 @@ def install(tracer, captured):
     tracer.wrap(continuation, "corrector", "corrector", before=corrector_before,
                 after=corrector_after)
     tracer.wrap(continuation, "newton", "newton")
-    tracer.wrap(interface, "newton", "newton")
+    tracer.wrap(assembly, "newton", "newton")
+    tracer.wrap(coupled, "point_derivatives", "point_derivatives")
     tracer.wrap(newton, "lu_factor", "lu_factor")
     tracer.wrap(newton, "lu_solve", "lu_solve")
     tracer.wrap(continuation, "softness_derivative", "softness_derivative")
@@ -153,8 +154,8 @@ JACOBIAN_PARTS = (("CoupledProblem._ray_column", RAY),
                   ("CoupledProblem._depth_derivatives", "Jacobian: dF/dshape (_depth_derivatives)"),
                   ("CoupledProblem._vectorial_derivatives",
                    "Jacobian: d(-d(F t)/dx)/dP, F frozen (_vectorial_derivatives)"),
-                  ("CoupledProblem._point_derivatives",
-                   "Jacobian: DFT boundary derivatives (_point_derivatives)"),
+                  ("point_derivatives",
+                   "Jacobian: DFT boundary derivatives (assembly.point_derivatives)"),
                   ("CoupledProblem._local_stress_derivatives",
                    "Jacobian: local differences (Laplace stress, normals)"),
                   ("CoupledProblem._normal_derivatives",

@@ -168,9 +168,11 @@ def package_copy(tmp_path):
 
 @pytest.mark.parametrize("module, changed", [
     ("elastic", {"dft_coupled"}),
-    ("interface", {"dft_rigid", "dft_coupled"}),
-    ("wedge", {"analytic"}),
-    ("solver", {"analytic", "dft_rigid", "dft_coupled"}),
+    ("interface", {"dft_rigid", "dft_coupled", "dft_lens"}),
+    ("assembly", {"dft_rigid", "dft_coupled", "dft_lens"}),
+    ("lens", {"dft_lens"}),
+    ("wedge", {"analytic", "dft_lens"}),
+    ("solver", {"analytic", "dft_rigid", "dft_coupled", "dft_lens"}),
     ("plotting", set()),
     ("scenes", set()),
 ])

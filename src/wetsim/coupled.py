@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry
+from wetsim.assembly import point_derivatives
 from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
 from wetsim.elastic import influence_matrix
 from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, FreeInterface, LiquidInterface,
@@ -274,17 +275,6 @@ class CoupledProblem:
         r_S = f.u.T.ravel() / self.softness - self.G @ t.T.ravel()
         return np.concatenate([f.r_L, r_S])
 
-    def _point_derivatives(self, boundary, targets, vertex_to_point, target_points, n_points):
-        """d I_D(targets) / d(all points), x and z parts, (M, n_points) each."""
-        d_dx = np.zeros((len(targets), n_points))
-        d_dz = np.zeros((len(targets), n_points))
-        vx, vz = vertex_derivatives(boundary, targets)
-        d_dx[:, vertex_to_point], d_dz[:, vertex_to_point] = vx, vz
-        rows = np.arange(len(targets))
-        d_dx[rows, target_points] -= vx.sum(axis=1)     # grad I_D = -sum of vertex derivatives
-        d_dz[rows, target_points] -= vz.sum(axis=1)
-        return d_dx, d_dz
-
     def jacobian(self, z):
         """dR/dz: points (solid nodes, then interface nodes 1..N) first, then the chain rule."""
         f = self.fields(z)
@@ -297,8 +287,8 @@ class CoupledProblem:
         field_points = np.flatnonzero(self.field)
 
         # interface equations
-        Lx, Lz = self._point_derivatives(liquid, lv, liquid_points, lv_points, n_points)
-        Sx, Sz = self._point_derivatives(solid, lv, solid_points, lv_points, n_points)
+        Lx, Lz = point_derivatives(liquid, lv, liquid_points, lv_points, n_points)
+        Sx, Sz = point_derivatives(solid, lv, solid_points, lv_points, n_points)
         rows_x = np.zeros((nl + 1 + 2 * ns, n_points))
         rows_z = np.zeros_like(rows_x)
         rows_x[:nl + 1] = Lx + self.beta * Sx
@@ -306,9 +296,9 @@ class CoupledProblem:
 
         # traction t = -sigma n: DFT part of sigma exact, local parts by differences
         normal = self.normals(P)
-        Lx, Lz = self._point_derivatives(liquid, P[field_points], liquid_points, field_points,
+        Lx, Lz = point_derivatives(liquid, P[field_points], liquid_points, field_points,
                                          n_points)
-        Sx, Sz = self._point_derivatives(solid, P[field_points], solid_points, field_points,
+        Sx, Sz = point_derivatives(solid, P[field_points], solid_points, field_points,
                                          n_points)
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))

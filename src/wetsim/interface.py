@@ -35,9 +35,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry
-from wetsim.domain import (Boundary, domain_gradient, domain_integral, ray_turn_derivative,
-                           vertex_derivatives)
-from wetsim.newton import newton
+from wetsim.assembly import Domain, Equation, Fixed, InterfaceSystem
+from wetsim.domain import Boundary, domain_integral
 from wetsim.potentials import beta as liquid_solid_ratio
 
 #: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
@@ -135,6 +134,13 @@ class FreeInterface:
         return sampled_angles(angles, other.steps, self.steps)
 
 
+def liquid_vapour(beta, dp=0.0, on="lv", first=0):
+    """(D10) on the interface ``on``: ``I_L + beta I_S - 8/3 + dp = 0``, the liquid's
+    repulsive pressure (units gamma/a) vanishing against the vapour."""
+    return Equation(on, first, (("liquid", 1.0), ("solid", beta)),
+                    dp - FLAT_BOUNDARY_POTENTIAL)
+
+
 def liquid_vapour_equation(liquid, solid, points, beta, dp=0.0):
     """``I_L + beta I_S - 8/3 + dp`` at ``points``: zero on the liquid-vapour interface
     (docs/theory.md section 2.3), ``liquid`` and ``solid`` the domains' boundaries."""
@@ -186,7 +192,12 @@ class InterfaceSolution:
 
 
 class LiquidInterface:
-    """The liquid-vapour equilibrium problem on one solid shape at one resolution."""
+    """The liquid-vapour equilibrium problem on one solid shape at one resolution.
+
+    A declaration (:mod:`wetsim.assembly`): the solid's faces are fixed polylines,
+    the interface ``lv`` is free, the liquid is bounded by the wet face and ``lv``,
+    the solid by its two faces, and (D10) holds on every node of ``lv``.
+    """
 
     def __init__(self, theta_Y, solid, resolution, dp=0.0):
         self.beta = float(liquid_solid_ratio(theta_Y))
@@ -195,6 +206,12 @@ class LiquidInterface:
         self.dp = dp
         self.free = FreeInterface(np.diff(resolution.arclengths()))
         self.solid_boundary = solid.boundary()
+        self.system = InterfaceSystem(
+            solid.contact_line, {"lv": self.free},
+            {"wet": Fixed(solid.wet, solid.wet_direction),
+             "dry": Fixed(solid.dry, solid.dry_direction)},
+            (Domain("liquid", "wet", "lv"), Domain("solid", "dry", "wet")),
+            (liquid_vapour(self.beta, dp),))
 
     @property
     def steps(self):
@@ -211,29 +228,11 @@ class LiquidInterface:
 
     def residual(self, angles):
         """``I_L + beta I_S - 8/3 + dp`` at every interface node."""
-        lv, liquid = self.liquid(angles)
-        return liquid_vapour_equation(liquid, self.solid_boundary, lv, self.beta, self.dp)
+        return self.system.residual(angles)
 
     def jacobian(self, angles):
-        """d residual / d angles, exact (:mod:`wetsim.domain` boundary-motion derivatives).
-
-        The gradient of ``I_L`` at the nodes is minus the sum of its vertex
-        derivatives (a translation of the whole boundary), the ray column
-        :func:`wetsim.domain.ray_turn_derivative`.
-        """
-        lv, liquid = self.liquid(angles)
-        d_dx, d_dz = vertex_derivatives(liquid, lv)
-        moving = (-np.column_stack([d_dx.sum(axis=1), d_dz.sum(axis=1)])
-                  + self.beta * domain_gradient(self.solid_boundary, lv))
-        first = len(self.solid.wet) - 1          # column of lv[0] among the liquid's vertices
-        d_dx, d_dz = d_dx[:, first:], d_dz[:, first:]
-        diagonal = np.arange(len(lv))
-        d_dx[diagonal, diagonal] += moving[:, 0]
-        d_dz[diagonal, diagonal] += moving[:, 1]
-        jac = np.empty((len(lv), len(angles)))
-        jac[:, :-1] = self.free.angle_derivatives(d_dx[:, 1:], d_dz[:, 1:], angles)[0]
-        jac[:, -1] = ray_turn_derivative(liquid, lv)
-        return jac
+        """d residual / d angles, exact (:meth:`wetsim.assembly.InterfaceSystem.jacobian`)."""
+        return self.system.jacobian(angles)
 
     def straight(self, theta_L):
         """Initial guess: a straight interface at angle ``theta_L`` from the wet solid."""
@@ -245,9 +244,9 @@ class LiquidInterface:
         ``deadline`` (a ``time.perf_counter()`` value) stops it with ``stop = "time_limit"``.
         """
         start = time.perf_counter()
-        angles, norm, iterations, history, stop = newton(
-            self.residual, self.jacobian, initial_angles, self.resolution.tolerance,
-            self.resolution.max_iterations, (len(initial_angles), 0.3), deadline=deadline)
+        angles, norm, iterations, history, stop = self.system.solve(
+            initial_angles, self.resolution.tolerance, self.resolution.max_iterations,
+            deadline=deadline)
         lv = self.nodes(angles)
         theta_micro = (self.solid.wet_angle() - angles[0]) % (2 * math.pi)
         return InterfaceSolution(lv, geometry.direction(angles[-1]), theta_micro, norm,

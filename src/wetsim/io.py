@@ -75,6 +75,25 @@ METADATA = {
     "f_z": ("1", "net vertical capillary force on the solid / gamma (analytic: eq. 7 or 8)"),
     "f_x": ("1", "net horizontal capillary force on the solid / gamma (dft)"),
     "theta_micro": ("rad", "microscopic liquid angle at the contact line (first interface segment)"),
+    "theta_L_far": ("rad", "liquid lens: liquid angle between the far rays of the "
+                    "liquid-vapour and the substrate-liquid interfaces"),
+    "theta_S_far": ("rad", "liquid lens: substrate angle between the far rays of the "
+                    "substrate-liquid and the substrate-vapour interfaces"),
+    "theta_L_far_error": ("rad", "estimated discretisation error of theta_L_far (Richardson "
+                          "from 2 and 4 times the spacing)"),
+    "theta_S_far_error": ("rad", "estimated discretisation error of theta_S_far (Richardson "
+                          "from 2 and 4 times the spacing)"),
+    "theta_micro_substrate": ("rad", "liquid lens: microscopic substrate angle at the contact "
+                              "line (first segments of the two substrate interfaces)"),
+    "theta_micro_vapour": ("rad", "liquid lens: microscopic vapour angle at the contact line "
+                           "(first segments of the liquid-vapour and substrate-vapour "
+                           "interfaces)"),
+    "lv_curved_length": ("1", "liquid lens: arclength beyond which the liquid-vapour "
+                         "interface turns less than 1e-3 rad from its far ray / a"),
+    "wet_curved_length": ("1", "liquid lens: arclength beyond which the substrate-liquid "
+                          "interface turns less than 1e-3 rad from its far ray / a"),
+    "dry_curved_length": ("1", "liquid lens: arclength beyond which the substrate-vapour "
+                          "interface turns less than 1e-3 rad from its far ray / a"),
     "theta_L_error": ("rad", "estimated discretisation error of theta_L (Richardson from "
                       "2 and 4 times the spacing)"),
     "theta_L_order": ("1", "order of convergence of theta_L that its error estimate uses "

@@ -37,6 +37,7 @@ SOLVER_ENTRIES = {
     "dft_rigid": ("interface", "stress", "geometry", "resolution"),
     "dft_coupled": ("coupled", "continuation", "elastic", "transmission", "interface",
                     "stress", "geometry", "resolution"),
+    "dft_lens": ("lens", "assembly", "interface", "stress", "geometry", "resolution"),
 }
 #: Modules of every solve.
 COMMON = ("solver", "io", "status", "provenance", "_jit")

@@ -162,6 +162,9 @@ def setting_for_error(target_error, kind, where="resolution"):
     """
     settings = [(values, worst, seconds) for row_kind, values, worst, seconds
                 in measured_settings() if row_kind == kind]
+    if not settings:
+        raise ParameterError(f"{where}.target_error: the accuracy-cost study measured no "
+                             f"{kind} cases; give a preset or the resolution values")
     meeting = [(seconds, values) for values, worst, seconds in settings if worst <= target_error]
     if not meeting:
         best = min(worst for _, worst, _ in settings)

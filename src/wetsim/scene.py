@@ -17,7 +17,10 @@ written as a mapping (YAML or JSON)::
     resolution: default        # dft: a preset (fast, default, accurate), explicit values,
                                # or {target_error: 1e-4} (rad, the cheapest measured setting)
 
-A rigid substrate is ``{kind: rigid, theta_S: <wedge angle, default pi>}``.
+A rigid substrate is ``{kind: rigid, theta_S: <wedge angle, default pi>}``; a liquid
+substrate ``{kind: liquid}`` (the liquid lens, docs/theory.md section 4.5: phase S a
+liquid, no softness, thickness or transmission; it needs Neumann's triangle,
+gamma_SV > (1 + cos theta_Y)/2).
 Every value is checked here, once, with a message that names the key and
 its allowed range; the CLI, the pipeline and the solvers share this check.
 
@@ -42,7 +45,9 @@ MODELS = ("analytic", "dft")
 #: The coupled DFT-elasticity solver: largest softness, transmission models.
 DFT_MAX_SOFTNESS = 1e5
 DFT_TRANSMISSIONS = ("normal", "vectorial")
-SUBSTRATES = ("rigid", "elastic")
+SUBSTRATES = ("rigid", "elastic", "liquid")
+#: Keys that an elastic substrate has and a liquid one has not.
+ELASTIC_KEYS = ("softness", "h_over_a", "transmission", "horizontal_displacement")
 
 
 @dataclass(frozen=True)
@@ -65,12 +70,19 @@ class Elastic:
 
 
 @dataclass(frozen=True)
+class Liquid:
+    """A liquid substrate: phase S with the solid's interactions but no rigidity (the lens)."""
+
+    kind: str = field(default="liquid", init=False)
+
+
+@dataclass(frozen=True)
 class Case:
     """One fully specified, validated case."""
 
     theta_Y: float
     gamma_SV: float
-    substrate: Rigid | Elastic
+    substrate: Rigid | Elastic | Liquid
     model: str = "analytic"
     measure_distance: float = 1.0
     closure_k: float = FLAMANT_K
@@ -83,6 +95,9 @@ class Case:
 
     @property
     def softness(self):
+        """gamma/(E a): 0 on a rigid solid, inf on a liquid substrate (the soft limit)."""
+        if self.substrate.kind == "liquid":
+            return math.inf
         return self.substrate.softness if self.substrate.kind == "elastic" else 0.0
 
     @property
@@ -100,11 +115,12 @@ class Case:
 
     @property
     def solver(self):
-        """The solver of the case: ``analytic``, ``dft_rigid`` or ``dft_coupled`` (the keys of
-        :data:`wetsim.provenance.SOLVER_ENTRIES`, whose code hash reruns the case)."""
+        """The solver of the case: ``analytic``, ``dft_rigid``, ``dft_coupled`` or ``dft_lens``
+        (the keys of :data:`wetsim.provenance.SOLVER_ENTRIES`, whose code hash reruns the
+        case)."""
         if self.model == "analytic":
             return "analytic"
-        return "dft_rigid" if self.kind == "rigid" else "dft_coupled"
+        return {"rigid": "dft_rigid", "lens": "dft_lens"}.get(self.kind, "dft_coupled")
 
     @property
     def substrate_angle(self):
@@ -160,6 +176,8 @@ class Case:
         if self.substrate.kind == "rigid":
             substrate = f"rigid_tS{format_value(self.substrate_angle)}"
             numbers.append(self.substrate_angle)
+        elif self.substrate.kind == "liquid":
+            substrate = "liquid"
         else:
             moved = "-ux" if self.substrate.horizontal_displacement else ""
             substrate = (f"elastic-{self.transmission}{moved}_s{format_value(self.softness)}"
@@ -183,7 +201,10 @@ class Case:
 
 
 def solve_kind(substrate):
-    """``rigid`` for a rigid solid or zero softness, else the transmission (normal, vectorial)."""
+    """``rigid`` for a rigid solid or zero softness, ``lens`` for a liquid substrate, else the
+    transmission (normal, vectorial)."""
+    if substrate.kind == "liquid":
+        return "lens"
     if substrate.kind == "rigid" or substrate.softness == 0:
         return "rigid"
     return substrate.transmission
@@ -205,6 +226,13 @@ def substrate_from_mapping(mapping, where):
     check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission",
                          "horizontal_displacement"}, where)
     kind = check_choice(mapping.get("kind"), SUBSTRATES, f"{where}.kind")
+    if kind == "liquid":
+        for key in (*ELASTIC_KEYS, "theta_S"):
+            if key in mapping:
+                raise ParameterError(
+                    f"{where}.{key}: a liquid substrate has no {key} (it is the soft limit "
+                    f"itself: no rigidity, no layer, no transmission); remove the key")
+        return Liquid()
     if kind == "rigid":
         check_keys(mapping, {"kind", "theta_S"}, where)
         return Rigid(check_number("theta_S", mapping.get("theta_S", math.pi), f"{where}.theta_S"))
@@ -264,4 +292,11 @@ def case_from_mapping(mapping, where="case"):
             f"{where}: gamma_SL = gamma_SV - cos(theta_Y) = {case.gamma_SL:g} must be > 0 "
             f"(raise {where}.gamma_SV above cos(theta_Y) = {math.cos(case.theta_Y):g})"
         )
+    spreading = 0.5 * (1.0 + math.cos(case.theta_Y))
+    if case.substrate.kind == "liquid" and not case.gamma_SV > spreading:
+        raise ParameterError(
+            f"{where}.gamma_SV = {case.gamma_SV:g} is outside the allowed range "
+            f"({spreading:.6g}, inf) of a liquid substrate at theta_Y = {case.theta_Y:g}: "
+            f"below (1 + cos theta_Y)/2 gamma = gamma_SV + gamma_SL, there is no Neumann "
+            f"triangle (the substrate spreads over the liquid)")
     return case

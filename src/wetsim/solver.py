@@ -23,6 +23,7 @@ from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
+from wetsim.lens import LensProblem
 from wetsim.scene import Case
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.stress import surface_force
@@ -90,7 +91,13 @@ class CaseResult:
 def solve_analytic(case):
     """Analytic wedge model: eq. 3 on a rigid wedge, eqs. 3-8 closed by eq. 4 on an elastic solid."""
     start = time.perf_counter()
-    if case.substrate.kind == "rigid":
+    if case.substrate.kind == "liquid":
+        theta_L, theta_S = wedge.neumann_angles(case.theta_Y, case.gamma_SV)
+        values = {"theta_L": theta_L, "theta_S": theta_S, "theta_SL": math.pi - theta_S,
+                  "theta_SV": 0.0}
+        residual, iterations = 0.0, 0
+        resolution = "analytic: Neumann's triangle in closed form (W11), the dry face level"
+    elif case.substrate.kind == "rigid":
         theta_S = case.substrate.theta_S
         theta_L = float(wedge.liquid_angle(theta_S, case.theta_Y))
         f_t, f_n = wedge.liquid_on_solid_force(theta_L, theta_S, case.theta_Y)
@@ -329,8 +336,71 @@ def _coupled(case, resolution, deadline, progress, label, near=None):
                                             progress=report)
 
 
+def _lens(case, resolution, deadline, near=None):
+    """``(problem, solution)``: Newton from Neumann's straight rays, or, given
+    ``near = (problem, solution)`` at another resolution, from that solution resampled."""
+    problem = LensProblem(case.theta_Y, case.gamma_SV, resolution)
+    start = None if near is None else problem.sampled(near[0], near[1].z)
+    return problem, problem.solve(start, deadline)
+
+
+def solve_dft_lens(case, deadline=None):
+    """Sharp-kink DFT liquid lens (wetsim.lens): the three interfaces free.
+
+    The far-field angles are those of the far rays; the angles at a, at the
+    corner scale and the microscopic ones are measured as on a solid.  Their
+    discretisation errors come by Richardson from solves at 2 and 4 times the
+    spacing, each from the solution resampled on its nodes.
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    problem, lens = _lens(case, resolution, deadline)
+    near = (problem, lens)
+    _, coarse = _lens(case, resolution.refined(0.5), deadline, near)
+    coarser_resolution = _coarser(resolution)
+    coarser = coarser_resolution and _lens(case, coarser_resolution, deadline, near)[1]
+    ell = case.measure_distance
+
+    def measured(result):
+        """Far theta_L, theta_S, and theta_L, theta_S at a and at the corner scale."""
+        if not (result and result.converged):
+            return (math.nan,) * 6
+        return (*result.far_angles(), *result.chord_angles(ell)[:2],
+                *result.chord_angles(CORNER_DISTANCE, CORNER_DISTANCE / 2)[:2])
+
+    at_a = lens.chord_angles(ell)
+    corner = lens.chord_angles(CORNER_DISTANCE, CORNER_DISTANCE / 2)
+    theta_L_far, theta_S_far = lens.far_angles()
+    micro = lens.micro_angles()
+    values = {
+        "theta_L": at_a[0], "theta_S": at_a[1], "theta_SL": at_a[2], "theta_SV": at_a[3],
+        "theta_L_far": theta_L_far, "theta_S_far": theta_S_far,
+        "theta_micro": micro[0], "theta_micro_substrate": micro[1],
+        "theta_micro_vapour": micro[2],
+        **dict(zip(CORNER_ANGLES, corner)), "corner_distance": CORNER_DISTANCE,
+        **{f"{name}_curved_length": lens.curved_length(name, problem.steps)
+           for name in ("lv", "wet", "dry")},
+        "measure_distance": ell, **_resolution_values(resolution, len(lens.nodes["lv"])),
+    }
+    estimates = [_richardson_error(*triple)
+                 for triple in zip(measured(lens), measured(coarse), measured(coarser))]
+    for name, (error, _) in zip(("theta_L_far_error", "theta_S_far_error", "theta_L_error",
+                                 "theta_S_error", "theta_L_at_corner_error",
+                                 "theta_S_at_corner_error"), estimates):
+        values[name] = error
+    values["theta_L_order"] = estimates[2][1]
+    profiles = _interface_profiles(lens.nodes["lv"], lens.nodes["wet"], lens.nodes["dry"])
+    status, reason = _status(lens, coarse, resolution, lambda result: "lens Newton")
+    return CaseResult(case, values, converged=status == "converged", residual=lens.residual,
+                      iterations=lens.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe() + "; three free interfaces",
+                      profiles=profiles, status=status, reason=reason)
+
+
 def solve_dft(case, deadline=None, progress=None):
-    """Sharp-kink DFT model on a rigid wedge or on the elastic layer."""
+    """Sharp-kink DFT model on a rigid wedge, on the elastic layer or on a liquid."""
+    if case.substrate.kind == "liquid":
+        return solve_dft_lens(case, deadline)
     if case.substrate.kind == "rigid" or case.softness == 0.0:
         return solve_dft_rigid(case, deadline)
     return solve_dft_elastic(case, deadline, progress)

@@ -14,6 +14,7 @@ vertical force per unit undeformed length is exactly ``-sigma_s``
 
 import numpy as np
 
+from wetsim.assembly import Equation
 from wetsim.domain import domain_integral
 from wetsim.potentials import beta as liquid_solid_ratio
 
@@ -34,6 +35,14 @@ def stress_coefficients(theta_Y, gamma_SV, wet, dp=0.0):
     c_S = -gamma_SV + beta * wet
     c_0 = FLAT_BOUNDARY_POTENTIAL * gamma_SV + wet * (dp - FLAT_BOUNDARY_POTENTIAL)
     return c_L, c_S, c_0
+
+
+def stress_equation(theta_Y, gamma_SV, wet, on, first, dp=0.0):
+    """``sigma_s = 0`` on the nodes ``first..`` of the free interface ``on``
+    (:class:`wetsim.assembly.Equation`): the surface of a substrate that carries no
+    stress, the liquid lens's (L1) (dry: ``-p_S = 0``) and (L2) (wet: ``p_L - p_S = 0``)."""
+    c_L, c_S, c_0 = stress_coefficients(theta_Y, gamma_SV, wet, dp)
+    return Equation(on, first, (("liquid", float(c_L)), ("solid", float(c_S))), float(c_0))
 
 
 def normal_stress(theta_Y, gamma_SV, liquid, solid, points, wet, dp=0.0):
