@@ -72,6 +72,27 @@ studies:
       softness: {logspace: [0, 4, 9]}
       h_over_a: [10, 100, 1000]
       transmission: [normal]
+  # The liquid lens (docs/theory.md 4.5): phase S a liquid, every interface free; the
+  # triangle needs gamma_SV > (1 + cos theta_Y)/2 = 0.787 at theta_Y = 0.96.
+  lens:
+    description: a liquid lens, every interface free, against Neumann's law (docs/theory.md 4.5)
+    models: [analytic, dft]
+    theta_Y: [0.96]
+    gamma_SV: [0.9, 1.0, 1.5, 3.0]
+    resolution: default
+    substrate:
+      kind: liquid
+  lens_soft_end:
+    description: the coupled normal-transmission solver's soft end against the lens
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [0.9, 1.0, 1.5, 3.0]
+    resolution: default
+    substrate:
+      kind: elastic
+      softness: {logspace: [2, 5, 4]}
+      h_over_a: [1000]
+      transmission: [normal]
 
   # Hard cases: the corners of the range (gamma_SL > 0 needs gamma_SV > cos theta_Y,
   # so the wetting corner starts at gamma_SV = 1).  Table stress.
@@ -129,6 +150,7 @@ figures:
   fig1c_saturation: {studies: [saturation]}
   fig2_liquid_vs_solid_angle: {studies: [fig2, fig4_dft]}
   fig4_angles_vs_softness: {studies: [fig4, fig4_dft, fig4_half_space]}
+  lens_profiles: {studies: [lens]}
 
 tables:
   stress: {studies: [stress_wetting, stress_nonwetting]}
@@ -136,3 +158,4 @@ tables:
   fig2_dft_vs_eq3: {studies: [fig2]}
   fig4_dft_vs_analytic: {studies: [fig4_dft]}
   saturation: {studies: [saturation]}
+  lens_vs_neumann: {studies: [lens, lens_soft_end]}

@@ -21,6 +21,8 @@ KINDS = {
     "dft_vectorial": {"model": "dft", "substrate": {"kind": "elastic", "softness": 0.1,
                                                     "h_over_a": 100,
                                                     "transmission": "vectorial"}},
+    "analytic_lens": {"model": "analytic", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
+    "dft_lens": {"model": "dft", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
 }
 
 

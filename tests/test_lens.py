@@ -1,11 +1,13 @@
 """The liquid lens (docs/theory.md section 4.5): flat interfaces, Neumann's law, the exchange
 of the two liquids, the exact Jacobian, the coupled solver's soft end, bad input."""
 
+import csv
 import math
 
 import numpy as np
 import pytest
 
+from pipeline import copy_pipeline, snakemake
 from wetsim import wedge
 from wetsim.domain import Boundary, domain_integral
 from wetsim.geometry import direction
@@ -188,3 +190,50 @@ def test_a_liquid_substrate_needs_a_neumann_triangle():
 def test_a_lens_has_no_measured_target_error():
     with pytest.raises(ParameterError, match="resolution.target_error"):
         case_from_mapping({**lens_case(), "resolution": {"target_error": 1e-3}})
+
+
+LENS_CONFIG = {
+    "studies": {
+        "lens": {"models": ["analytic", "dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.5, 3.0],
+                 "resolution": "fast", "substrate": {"kind": "liquid"}},
+        "lens_soft_end": {"models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.5, 3.0],
+                          "resolution": "fast",
+                          "substrate": {"kind": "elastic", "softness": [1e3, 1e4],
+                                        "h_over_a": [1000], "transmission": ["normal"]}},
+    },
+    "figures": {"lens_profiles": {"studies": ["lens"]}},
+    "tables": {"lens_vs_neumann": {"studies": ["lens", "lens_soft_end"]}},
+}
+
+
+def test_the_pipeline_draws_the_lens_and_tabulates_it_against_neumann(tmp_path):
+    """The figure and the table of issue 13 from a small lens study: every tension set's far
+    angles against Neumann's, the coupled soft end against the lens."""
+    work = copy_pipeline(tmp_path, LENS_CONFIG)
+    proc = snakemake(work, "--cores", "2", "results/figures/lens_profiles.png",
+                     "results/tables/lens_vs_neumann.csv")
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    assert (work / "results/figures/lens_profiles.png").stat().st_size > 10_000
+    caption = (work / "results/figures/lens_profiles.caption.rst").read_text()
+    assert "Neumann" in caption and "4 of 4 cases converged" in caption
+    with open(work / "results/tables/lens_vs_neumann.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [float(row["gamma_SV"]) for row in rows] == [1.5, 3.0]
+    for row in rows:
+        neumann = wedge.neumann_angles(THETA_Y, float(row["gamma_SV"]))
+        assert abs(float(row["theta_L_far"]) - neumann[0]) < 1e-3
+        assert abs(float(row["theta_S_far"]) - neumann[1]) < 1e-3
+        assert float(row["coupled_softness"]) == 1e4
+        assert abs(float(row["coupled_delta_theta_S"])) < 3e-3
+        assert row["coupled_distances"].startswith("1000: ")
+
+
+def test_the_pipeline_refuses_a_softness_on_a_liquid_substrate(tmp_path):
+    bad = {**LENS_CONFIG, "studies": {"lens": {
+        **LENS_CONFIG["studies"]["lens"], "substrate": {"kind": "liquid", "softness": [10]}}},
+        "tables": {}}
+    work = copy_pipeline(tmp_path, bad)
+    proc = snakemake(work, "--cores", "2", "--dry-run")
+    assert proc.returncode != 0
+    assert "substrate.softness: a liquid substrate has no softness" in proc.stdout + proc.stderr
+    assert not (work / "results").exists()

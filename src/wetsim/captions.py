@@ -94,6 +94,8 @@ def study_text(ds):
              f"theta_Y {_grid(ds.theta_Y.values)} rad", f"gamma_SV {_grid(ds.gamma_SV.values)}"]
     if _is_rigid(ds):
         parts.append(f"rigid solid, theta_S {_grid(ds.substrate_angle.values)} rad")
+    elif tables.is_lens(ds):
+        parts.append("liquid substrate (the lens)")
     else:
         parts += [f"elastic solid, softness gamma/(E a) {_grid(ds.softness.values)}",
                   f"h/a {_grid(ds.h_over_a.values)}",
@@ -416,7 +418,52 @@ def scales_sentence(datasets):
     return "At the softest converged case of each series: " + _sentence(parts)
 
 
+def lens_sentence(rows):
+    """The lens's far angles against Neumann's, its microscopic angles and curved lengths,
+    and how close the coupled normal solver's soft end comes (rows of
+    :func:`wetsim.tables.lens_vs_neumann`)."""
+    parts, soft_end = [], []
+    for row in rows:
+        label = f"gamma_SV = {_value(row['gamma_SV'])}"
+        if not row["converged"]:
+            parts.append(f"{label}: not converged")
+            continue
+        parts.append(
+            f"{label}: far (theta_L, theta_S) = ({row['theta_L_far']:.5f}, "
+            f"{row['theta_S_far']:.5f}) against Neumann's ({row['theta_L_neumann']:.5f}, "
+            f"{row['theta_S_neumann']:.5f}), differences {number(row['delta_theta_L_far'])} "
+            f"and {number(row['delta_theta_S_far'])} rad (estimated errors "
+            f"{number(row['theta_L_far_error'])}, {number(row['theta_S_far_error'])}); at the "
+            f"line the liquid, substrate and vapour angles are {number(row['theta_micro'])}, "
+            f"{number(row['theta_micro_substrate'])}, {number(row['theta_micro_vapour'])}; the "
+            f"interfaces are curved over {number(row['lv_curved_length'])} a (LV), "
+            f"{number(row['wet_curved_length'])} a (SL), {number(row['dry_curved_length'])} a "
+            f"(SV)")
+        if row["coupled_distances"]:
+            soft_end.append(f"{label} (h/a = {_value(row['coupled_h_over_a'])}): "
+                            f"{row['coupled_distances']}")
+    text = "The lens: " + _sentence(parts) if parts else "No lens case."
+    if soft_end:
+        text += (" The coupled normal solver's angles at a against the lens's, largest "
+                 "difference by softness: " + _sentence(soft_end))
+    return text
+
+
+def lens_profiles(datasets):
+    """The liquid lens's interfaces near the line, against Neumann's directions."""
+    paragraphs = [
+        "The liquid lens (docs/theory.md section 4.5): phase S is a liquid with the solid's "
+        "interactions, and the three interfaces are free; one panel per DFT case, the "
+        "liquid (blue) on the substrate (grey), the substrate's far dry ray level. Thin "
+        "dashed lines: Neumann's directions (supplement eq. explicitneumann) from the line. "
+        + _from(datasets),
+        converged_sentence(outcomes(datasets)),
+        lens_sentence(tables.lens_vs_neumann(datasets)[1])]
+    return _text(paragraphs)
+
+
 FIGURES = {
+    "lens_profiles": lens_profiles,
     "fig1_profiles": fig1_profiles,
     "fig1c_saturation": fig1c_saturation,
     "fig2_liquid_vs_solid_angle": fig2_liquid_vs_solid_angle,
@@ -494,7 +541,21 @@ def outcomes_table(table, studies):
         outcomes_sentence(table[1])])
 
 
+def lens_vs_neumann_table(table, studies):
+    """Caption of :func:`wetsim.tables.lens_vs_neumann`."""
+    return _text([
+        f"The DFT liquid lens against Neumann's triangle, from {_studies(studies)}: one row "
+        f"per tension set; ``delta_theta_*_far`` are the far-field angles minus Neumann's, "
+        f"``theta_L``, ``theta_S`` the angles on chords of a, ``theta_micro*`` the angles of "
+        f"the liquid, the substrate and the vapour at the line, ``*_curved_length`` the "
+        f"arclength beyond which each interface turns less than 1e-3 rad from its far ray. "
+        f"``coupled_*``: the coupled normal-transmission solver at its largest converged "
+        f"softness, against the lens at a.",
+        lens_sentence(table[1])])
+
+
 TABLES = {
+    "lens_vs_neumann": lens_vs_neumann_table,
     "fig2_dft_vs_eq3": fig2_dft_vs_eq3_table,
     "limits": limits_table,
     "fig4_dft_vs_analytic": fig4_dft_vs_analytic_table,

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from wetsim.resolution import PRESETS, Resolution
-from wetsim.scene import Case, ParameterError, case_from_mapping
+from wetsim.scene import ELASTIC_KEYS, Case, ParameterError, case_from_mapping
 from wetsim.validation import check_number
 
 STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance",
@@ -32,8 +32,12 @@ STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "meas
 #: Wall-time limit of one case (s) unless the config or a study sets one.
 DEFAULT_TIME_LIMIT = 1800
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
-                        "elastic": ("softness", "h_over_a", "transmission")}
-FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",)}
+                        "elastic": ("softness", "h_over_a", "transmission"),
+                        "liquid": ()}
+#: Keys passed to every case as they are.  A liquid substrate passes the keys it has not
+#: on, so that the case's validation refuses each by name (wetsim.scene).
+FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",),
+                        "liquid": (*ELASTIC_KEYS, "theta_S")}
 
 
 def grid_values(spec, where):
@@ -63,7 +67,8 @@ def expand_study(name, study, closure_k=None):
         raise ParameterError(f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(STUDY_KEYS))})")
     substrate = study.get("substrate")
     if not isinstance(substrate, dict) or substrate.get("kind") not in SWEPT_SUBSTRATE_KEYS:
-        raise ParameterError(f"{where}.substrate.kind must be one of rigid, elastic")
+        raise ParameterError(f"{where}.substrate.kind must be one of "
+                             f"{', '.join(SWEPT_SUBSTRATE_KEYS)}")
     kind = substrate["kind"]
     axes = {
         "model": grid_values(study.get("models", ["analytic"]), f"{where}.models"),

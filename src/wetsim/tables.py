@@ -251,5 +251,91 @@ def write(table, csv_path, md_path):
             handle.write("| " + " | ".join(_text(row[c]) for c in columns) + " |\n")
 
 
+LENS_COLUMNS = ("theta_Y", "gamma_SV", "gamma_SL", "converged", "theta_L_neumann",
+                "theta_S_neumann", "theta_L_far", "theta_S_far", "delta_theta_L_far",
+                "delta_theta_S_far", "theta_L_far_error", "theta_S_far_error", "theta_L",
+                "theta_S", "theta_micro", "theta_micro_substrate", "theta_micro_vapour",
+                "lv_curved_length", "wet_curved_length", "dry_curved_length", "wall_time",
+                "coupled_softness", "coupled_h_over_a", "coupled_theta_L", "coupled_theta_S",
+                "coupled_delta_theta_L", "coupled_delta_theta_S", "coupled_distances")
+
+
+def is_lens(ds):
+    """A study of liquid substrates (softness inf, no transmission)."""
+    return bool(np.isinf(ds.softness.values).all()) and list(ds.transmission.values) == ["none"]
+
+
+def lens_cases(datasets):
+    """``(theta_Y, gamma_SV, case)`` of every DFT liquid-lens case of ``datasets``."""
+    for ds in datasets:
+        if not (is_lens(ds) and "dft" in ds.model.values):
+            continue
+        lenses = ds.sel(model="dft").squeeze(("transmission", "softness", "h_over_a",
+                                              "substrate_angle"))
+        for theta_Y in lenses.theta_Y.values:
+            for gamma_SV in lenses.gamma_SV.values:
+                case = lenses.sel(theta_Y=theta_Y, gamma_SV=gamma_SV)
+                if np.isfinite(case.converged.values):
+                    yield float(theta_Y), float(gamma_SV), case
+
+
+def _coupled_normal_series(datasets, theta_Y, gamma_SV):
+    """The coupled normal-transmission DFT cases at ``theta_Y``, ``gamma_SV``: ``(h, series)``."""
+    for ds in datasets:
+        if is_lens(ds) or bool((ds.softness == 0).all()) or "dft" not in ds.model.values:
+            continue
+        if "normal" not in ds.transmission.values or theta_Y not in ds.theta_Y.values \
+                or gamma_SV not in ds.gamma_SV.values:
+            continue
+        for h in ds.h_over_a.values:
+            yield float(h), ds.sel(model="dft", transmission="normal", theta_Y=theta_Y,
+                                   gamma_SV=gamma_SV, h_over_a=h).squeeze("substrate_angle")
+
+
+def lens_vs_neumann(datasets):
+    """The DFT liquid lens against Neumann's triangle (W11), and the coupled normal solver's
+    soft end against the lens (docs/theory.md section 4.5).
+
+    ``delta_theta_*_far``: the far-field angles minus Neumann's.  ``coupled_*``: the
+    coupled normal-transmission case at the largest converged softness of the other
+    studies, its angles at a and their distance to the lens's; ``coupled_distances``
+    lists ``softness: max(|delta theta_L|, |delta theta_S|)`` over the converged
+    softnesses of that series.
+    """
+    rows = []
+    for theta_Y, gamma_SV, case in lens_cases(datasets):
+        neumann = wedge.neumann_angles(theta_Y, gamma_SV)
+        lens = {name: float(case[name]) for name in LENS_COLUMNS if name in case.data_vars
+                and name != "converged"}
+        row = dict(theta_Y=theta_Y, gamma_SV=gamma_SV, gamma_SL=gamma_SV - math.cos(theta_Y),
+                   converged=int(case.converged), theta_L_neumann=neumann[0],
+                   theta_S_neumann=neumann[1], **lens,
+                   delta_theta_L_far=lens["theta_L_far"] - neumann[0],
+                   delta_theta_S_far=lens["theta_S_far"] - neumann[1],
+                   **dict.fromkeys(LENS_COLUMNS[-7:], math.nan))
+        row["coupled_distances"] = ""
+        for h, series in _coupled_normal_series(datasets, theta_Y, gamma_SV):
+            converged = np.flatnonzero((series.converged.values == 1)
+                                       & np.isfinite(series.softness.values))
+            if not len(converged):
+                continue
+            distances = []
+            for index in converged:
+                point = series.isel(softness=index)
+                distance = max(abs(float(point.theta_L) - lens["theta_L"]),
+                               abs(float(point.theta_S) - lens["theta_S"]))
+                distances.append(f"{float(point.softness):g}: {distance:.2g}")
+            softest = series.isel(softness=converged[-1])
+            row.update(coupled_softness=float(softest.softness), coupled_h_over_a=h,
+                       coupled_theta_L=float(softest.theta_L),
+                       coupled_theta_S=float(softest.theta_S),
+                       coupled_delta_theta_L=float(softest.theta_L) - lens["theta_L"],
+                       coupled_delta_theta_S=float(softest.theta_S) - lens["theta_S"],
+                       coupled_distances="; ".join(distances))
+        rows.append(row)
+    return LENS_COLUMNS, rows
+
+
 TABLES = {"stress": case_outcomes, "cases": case_outcomes, "limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3,
-          "fig4_dft_vs_analytic": fig4_dft_vs_analytic, "saturation": saturation}
+          "fig4_dft_vs_analytic": fig4_dft_vs_analytic, "saturation": saturation,
+          "lens_vs_neumann": lens_vs_neumann}

@@ -44,7 +44,7 @@ for _kind, _entries in (("figures", FIGURES), ("tables", TABLES)):
                 )
 
 # Figures drawn from the case files (interface profiles), not only from datasets.
-PROFILE_OUTPUTS = {"fig1_profiles"}
+PROFILE_OUTPUTS = {"fig1_profiles", "lens_profiles"}
 
 # Minutes a scheduler gives an analytic case (it takes well under a second; the job's
 # Snakemake starts in a few seconds).

@@ -100,8 +100,10 @@ $defs:
         type: object
         required: [kind]
         properties:
-          kind: {enum: [rigid, elastic]}
+          kind: {enum: [rigid, elastic, liquid]}
         allOf:
+          # liquid (the lens, docs/theory.md 4.5) takes no other key: wetsim refuses
+          # softness, h_over_a, transmission and theta_S by name, with the reason
           - if: {properties: {kind: {const: rigid}}}
             then:
               additionalProperties: false
@@ -188,6 +190,11 @@ properties:
         additionalProperties: false
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
+      lens_profiles:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
   tables:
     type: object
     additionalProperties: false
@@ -213,6 +220,11 @@ properties:
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
       saturation:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
+      lens_vs_neumann:
         type: object
         additionalProperties: false
         required: [studies]
