@@ -101,8 +101,8 @@ def test_unknown_keys_are_refused(path, value, code_refuses):
     (("studies", "fig4", "models"), ["magic"], r"'magic' is not one of \['analytic', 'dft'\]",
      r"model = 'magic' is not one of analytic, dft"),
     (("studies", "fig4", "substrate", "kind"), "plastic",
-     r"'plastic' is not one of \['rigid', 'elastic'\]",
-     r"studies\.fig4\.substrate\.kind must be one of rigid, elastic"),
+     r"'plastic' is not one of \['rigid', 'elastic', 'liquid'\]",
+     r"studies\.fig4\.substrate\.kind must be one of rigid, elastic, liquid"),
 ])
 def test_wrong_types_are_refused(path, value, schema_says, code_says):
     """Each layer refuses the value with its own message, naming it."""

@@ -222,16 +222,22 @@ def format_is_exact(value):
     return value == math.pi or math.isinf(value) or float(f"{value:.6g}") == value
 
 
+def refuse_solid_keys(mapping, where):
+    """A liquid substrate has none of a solid's keys: refuse the first, by name and why."""
+    for key in (*ELASTIC_KEYS, "theta_S"):
+        if key in mapping:
+            raise ParameterError(
+                f"{where}.{key}: a liquid substrate has no {key} (it is the soft limit "
+                f"itself: no rigidity, no layer, no transmission, no wedge); remove the key")
+
+
 def substrate_from_mapping(mapping, where):
     check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission",
                          "horizontal_displacement"}, where)
     kind = check_choice(mapping.get("kind"), SUBSTRATES, f"{where}.kind")
     if kind == "liquid":
-        for key in (*ELASTIC_KEYS, "theta_S"):
-            if key in mapping:
-                raise ParameterError(
-                    f"{where}.{key}: a liquid substrate has no {key} (it is the soft limit "
-                    f"itself: no rigidity, no layer, no transmission); remove the key")
+        refuse_solid_keys(mapping, where)
+        check_keys(mapping, {"kind"}, where)
         return Liquid()
     if kind == "rigid":
         check_keys(mapping, {"kind", "theta_S"}, where)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from wetsim.resolution import PRESETS, Resolution
-from wetsim.scene import ELASTIC_KEYS, Case, ParameterError, case_from_mapping
+from wetsim.scene import Case, ParameterError, case_from_mapping, refuse_solid_keys
 from wetsim.validation import check_number
 
 STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance",
@@ -34,10 +34,7 @@ DEFAULT_TIME_LIMIT = 1800
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
                         "elastic": ("softness", "h_over_a", "transmission"),
                         "liquid": ()}
-#: Keys passed to every case as they are.  A liquid substrate passes the keys it has not
-#: on, so that the case's validation refuses each by name (wetsim.scene).
-FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",),
-                        "liquid": (*ELASTIC_KEYS, "theta_S")}
+FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",), "liquid": ()}
 
 
 def grid_values(spec, where):
@@ -70,6 +67,8 @@ def expand_study(name, study, closure_k=None):
         raise ParameterError(f"{where}.substrate.kind must be one of "
                              f"{', '.join(SWEPT_SUBSTRATE_KEYS)}")
     kind = substrate["kind"]
+    if kind == "liquid":
+        refuse_solid_keys(substrate, f"{where}.substrate")
     axes = {
         "model": grid_values(study.get("models", ["analytic"]), f"{where}.models"),
         "theta_Y": grid_values(study.get("theta_Y"), f"{where}.theta_Y"),

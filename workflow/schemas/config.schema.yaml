@@ -102,8 +102,12 @@ $defs:
         properties:
           kind: {enum: [rigid, elastic, liquid]}
         allOf:
-          # liquid (the lens, docs/theory.md 4.5) takes no other key: wetsim refuses
+          # liquid (the lens, docs/theory.md 4.5) takes no other key: wetsim.study refuses
           # softness, h_over_a, transmission and theta_S by name, with the reason
+          - if: {properties: {kind: {const: liquid}}}
+            then:
+              properties:
+                kind: {const: liquid}
           - if: {properties: {kind: {const: rigid}}}
             then:
               additionalProperties: false
