@@ -121,7 +121,7 @@ def install(tracer, captured):
                 after=corrector_after)
     tracer.wrap(continuation, "newton", "newton")
     tracer.wrap(assembly, "newton", "newton")
-    tracer.wrap(coupled, "point_derivatives", "point_derivatives")
+    tracer.wrap(assembly, "point_derivatives", "point_derivatives")
     tracer.wrap(newton, "lu_factor", "lu_factor")
     tracer.wrap(newton, "lu_solve", "lu_solve")
     tracer.wrap(continuation, "softness_derivative", "softness_derivative")

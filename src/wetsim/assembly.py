@@ -3,10 +3,11 @@
 A geometry *declares* its parts; this module turns the declaration into a
 residual, its exact Jacobian and Newton's method:
 
-* **polylines** hung from the contact line (a fixed point): free interfaces
+* **polylines** hung from the contact line: free interfaces
   (:class:`wetsim.interface.FreeInterface`, the directions of their segments
-  and far rays are the unknowns) and fixed ones (:class:`Fixed`, e.g. the
-  faces of a rigid solid);
+  and far rays are the unknowns), fixed ones (:class:`Fixed`, e.g. the faces
+  of a rigid solid) and driven ones, whose nodes the caller gives with each
+  state (an elastic solid's faces, moved by the displacement);
 * **domains** (:class:`Domain`): each bounded by two polylines meeting at the
   line, one walked from infinity to the line (``entry``), one from the line
   to infinity (``exit``), the domain on the left (:class:`wetsim.domain.Boundary`);
@@ -17,12 +18,14 @@ residual, its exact Jacobian and Newton's method:
   equation sees).
 
 The Jacobian is exact: boundary-motion derivatives (D8)-(D9) with respect to
-every point (:func:`point_derivatives`), the chain rule of (D12) to the
-angles (:meth:`wetsim.interface.FreeInterface.angle_derivatives`) and the
-ray columns (D9a), a ray turning about its last node.  The rigid-solid
-interface (:class:`wetsim.interface.LiquidInterface`) and the liquid lens
-(:mod:`wetsim.lens`) are two declarations; the coupled elastic solver
-(:mod:`wetsim.coupled`) uses :func:`point_derivatives` for its DFT blocks.
+every point (:meth:`InterfaceSystem.point_rows`, also for sums of potentials
+at other targets, such as the surface stress at the solid's nodes), the chain
+rule of (D12) to the angles (:meth:`InterfaceSystem.chain`) and the ray columns
+(D9a), a ray turning about its last node.  The points are numbered by a
+layout, the caller's if it has unknowns of its own.  Three declarations: the
+rigid-solid interface (:class:`wetsim.interface.LiquidInterface`), the liquid
+lens (:mod:`wetsim.lens`) and the DFT part of the coupled elastic solver
+(:mod:`wetsim.coupled`), which chains the solid's points to the displacement.
 """
 
 from dataclasses import dataclass
@@ -101,10 +104,12 @@ class InterfaceSystem:
     interface by interface, the segment directions and then the ray's (unless held).
     """
 
-    def __init__(self, origin, free, fixed, domains, equations, gauge=None):
-        self.origin = np.asarray(origin, dtype=float)
+    def __init__(self, origin, free, fixed, domains, equations, gauge=None, driven=None,
+                 layout=None):
+        self.origin = None if origin is None else np.asarray(origin, dtype=float)
         self.free = dict(free)
         self.fixed = dict(fixed)
+        self.driven = dict(driven or {})          # name -> number of nodes beyond the line
         self.domains = tuple(domains)
         self.equations = tuple(equations)
         self.gauge = dict(gauge or {})
@@ -115,14 +120,20 @@ class InterfaceSystem:
             self.slices[name] = slice(start, start + n)
             start += n
         self.n_unknowns = start
-        self.points = {}                      # polyline -> point indices of its nodes 1..N
-        start = 1                             # point 0: the contact line
-        for name in (*self.free, *self.fixed):
-            n = (len(self.free[name].steps) if name in self.free
-                 else len(self.fixed[name].nodes) - 1)
-            self.points[name] = np.arange(start, start + n)
-            start += n
-        self.n_points = start
+        if layout is None:
+            layout = {"origin": 0}                # point 0: the contact line
+            start = 1
+            for name in (*self.free, *self.fixed, *self.driven):
+                n = (len(self.free[name].steps) if name in self.free
+                     else len(self.fixed[name].nodes) - 1 if name in self.fixed
+                     else self.driven[name])
+                layout[name] = np.arange(start, start + n)
+                start += n
+            layout["n_points"] = start
+        self.origin_point = layout["origin"]
+        self.n_points = layout["n_points"]
+        self.points = {name: np.asarray(layout[name])     # polyline -> points of nodes 1..N
+                       for name in (*self.free, *self.fixed, *self.driven)}
         self.rows = []                        # (equation, row slice)
         start = 0
         for equation in self.equations:
@@ -149,11 +160,15 @@ class InterfaceSystem:
         return np.concatenate([angles[name][:self.slices[name].stop - self.slices[name].start]
                                for name in self.free])
 
-    def polylines(self, z):
-        """``{name: (nodes, ray direction)}`` of every polyline, free and fixed."""
+    def polylines(self, z, origin=None, driven=None):
+        """``{name: (nodes, ray direction)}`` of every polyline: free (hung from ``origin``,
+        the declared one by default), fixed, and ``driven`` (``{name: (nodes, direction)}``,
+        given by the caller, e.g. an elastic solid's faces)."""
+        origin = self.origin if origin is None else origin
         lines = {name: (line.nodes, line.direction) for name, line in self.fixed.items()}
+        lines.update(driven or {})
         for name, angles in self.angles(z).items():
-            lines[name] = (self.free[name].nodes(self.origin, angles),
+            lines[name] = (self.free[name].nodes(origin, angles),
                            np.array([np.cos(angles[-1]), np.sin(angles[-1])]))
         return lines
 
@@ -167,68 +182,98 @@ class InterfaceSystem:
     def _targets(self, lines):
         return np.concatenate([lines[eq.on][0][eq.first:] for eq, _ in self.rows])
 
-    def _target_points(self):
-        return np.concatenate([np.concatenate([[0], self.points[eq.on]])[eq.first:]
+    def equation_points(self):
+        """The point of every equation row's target node."""
+        return np.concatenate([np.concatenate([[self.origin_point], self.points[eq.on]])[eq.first:]
                                for eq, _ in self.rows])
 
-    def _coefficients(self, domain):
-        """Per row: the coefficient of ``domain``'s potential; and the constants."""
-        c = np.zeros(self.n_equations)
+    def vertex_points(self, domain):
+        """The point of every vertex of the boundary of ``domain`` (a name)."""
+        declared = next(d for d in self.domains if d.name == domain)
+        return np.concatenate([self.points[declared.entry][::-1], [self.origin_point],
+                               self.points[declared.exit]])
+
+    def equation_coefficients(self):
+        """``{domain: coefficient per equation row}``, and the constant of every row."""
+        coefficients = {domain.name: np.zeros(self.n_equations) for domain in self.domains}
+        constant = np.empty(self.n_equations)
         for equation, rows in self.rows:
-            c[rows] = dict(equation.coefficients).get(domain, 0.0)
-        return c
+            constant[rows] = equation.constant
+            for name, c in equation.coefficients:
+                coefficients[name][rows] = c
+        return coefficients, constant
 
     # -- residual and Jacobian -------------------------------------------
-    def residual(self, z):
-        lines = self.polylines(z)
-        boundaries = self.boundaries(lines)
+    def equations_at(self, lines, boundaries):
+        """The equations' residual for given polylines and their domains' boundaries."""
+        coefficients, r = self.equation_coefficients()
         targets = self._targets(lines)
-        r = np.empty(self.n_equations)
-        for equation, rows in self.rows:
-            r[rows] = equation.constant
         for domain in self.domains:
-            c = self._coefficients(domain.name)
-            r += c * domain_integral(boundaries[domain.name], targets)
+            r = r + coefficients[domain.name] * domain_integral(boundaries[domain.name], targets)
         return r
 
-    def jacobian(self, z):
-        """dR/dz, exact: points first (:func:`point_derivatives`), then the chain rule."""
+    def residual(self, z):
         lines = self.polylines(z)
-        boundaries = self.boundaries(lines)
-        targets = self._targets(lines)
-        target_points = self._target_points()
-        rows_x = np.zeros((self.n_equations, self.n_points))
+        return self.equations_at(lines, self.boundaries(lines))
+
+    def point_rows(self, boundaries, targets, target_points, coefficients):
+        """``sum_D c_D I_D`` at ``targets`` (the points ``target_points``) differentiated:
+        ``(d/dx, d/dz)`` with respect to every point, (M, n_points) each, and
+        ``{free interface: d/d(its ray angle)}``.
+
+        ``coefficients``: ``{domain name: coefficient, scalar or per target}``.
+        """
+        rows_x = np.zeros((len(targets), self.n_points))
         rows_z = np.zeros_like(rows_x)
-        ray = {name: np.zeros(self.n_equations) for name in self.free if name not in self.gauge}
+        ray = {name: np.zeros(len(targets)) for name in self.free if name not in self.gauge}
         for domain in self.domains:
+            if domain.name not in coefficients:
+                continue
             boundary = boundaries[domain.name]
-            c = self._coefficients(domain.name)
+            c = np.broadcast_to(np.asarray(coefficients[domain.name], dtype=float),
+                                (len(targets),))
             if domain.entry in self.fixed and domain.exit in self.fixed:
                 gradient = domain_gradient(boundary, targets)     # only the targets move
                 rows_x[np.arange(len(targets)), target_points] += c * gradient[:, 0]
                 rows_z[np.arange(len(targets)), target_points] += c * gradient[:, 1]
                 continue
-            vertex_points = np.concatenate([self.points[domain.entry][::-1], [0],
-                                            self.points[domain.exit]])
-            d_dx, d_dz = point_derivatives(boundary, targets, vertex_points, target_points,
-                                           self.n_points)
+            d_dx, d_dz = point_derivatives(boundary, targets, self.vertex_points(domain.name),
+                                           target_points, self.n_points)
             rows_x += c[:, None] * d_dx
             rows_z += c[:, None] * d_dz
             if domain.exit in ray:
                 ray[domain.exit] += c * ray_turn_derivative(boundary, targets)
             if domain.entry in ray:
                 ray[domain.entry] += c * incoming_ray_turn_derivative(boundary, targets)
-        jac = np.zeros((self.n_equations, self.n_unknowns))
+        return rows_x, rows_z, ray
+
+    def chain(self, rows_x, rows_z, z, ray):
+        """``d/dz`` of rows differentiated with respect to the points (:meth:`point_rows`):
+        the angle columns, by (D12), with the ray columns ``ray``.  Every free interface
+        hangs from the contact line: its share is added to the origin's point columns of
+        ``rows_x``, ``rows_z`` (in place), for a caller whose line moves."""
+        jac = np.zeros((len(rows_x), self.n_unknowns))
+        angles = self.angles(z)
         for name, interface in self.free.items():
             columns = self.slices[name]
-            angles = self.angles(z)[name]
             points = self.points[name]
-            segments = interface.angle_derivatives(rows_x[:, points], rows_z[:, points],
-                                                   angles)[0]
+            segments, origin_x, origin_z = interface.angle_derivatives(
+                rows_x[:, points], rows_z[:, points], angles[name])
             jac[:, columns.start:columns.start + len(points)] = segments
+            rows_x[:, self.origin_point] += origin_x
+            rows_z[:, self.origin_point] += origin_z
             if name in ray:
                 jac[:, columns.stop - 1] = ray[name]
         return jac
+
+    def jacobian(self, z):
+        """dR/dz, exact: points first (:meth:`point_rows`), then the chain rule."""
+        lines = self.polylines(z)
+        boundaries = self.boundaries(lines)
+        coefficients, _ = self.equation_coefficients()
+        rows_x, rows_z, ray = self.point_rows(boundaries, self._targets(lines),
+                                              self.equation_points(), coefficients)
+        return self.chain(rows_x, rows_z, z, ray)
 
     def solve(self, z0, tolerance, max_iterations, deadline=None):
         """Newton with backtracking from ``z0`` (:func:`wetsim.newton.newton`):

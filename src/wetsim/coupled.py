@@ -40,11 +40,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wetsim import geometry
-from wetsim.assembly import point_derivatives
+from wetsim.assembly import Domain, InterfaceSystem
 from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
 from wetsim.elastic import influence_matrix
 from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, FreeInterface, LiquidInterface,
-                              SolidShape, liquid_vapour_equation)
+                              SolidShape, liquid_vapour)
 from wetsim.potentials import beta as liquid_solid_ratio
 from wetsim.stress import stress_coefficients
 from wetsim.transmission import depth_integral, depth_rule, surface_frames, vectorial_traction
@@ -141,6 +141,16 @@ class CoupledProblem:
         self.G = influence_matrix(self.x, h_over_a, 1.0, ref_length=extent)
         self.n_angles = self.free.n_unknowns
         self.n_solid = len(self.x)
+        ns, nl = self.n_solid, len(self.free.steps)
+        # the DFT part, a declaration (wetsim.assembly): the solid's faces are driven by
+        # the displacement, the points are the solid nodes, then the interface's
+        self.system = InterfaceSystem(
+            None, {"lv": self.free}, {},
+            (Domain("liquid", "wet", "lv"), Domain("solid", "dry", "wet")),
+            (liquid_vapour(self.beta),), driven={"wet": self.c, "dry": ns - 1 - self.c},
+            layout={"origin": self.c, "wet": np.arange(self.c - 1, -1, -1),
+                    "dry": np.arange(self.c + 1, ns), "lv": ns + np.arange(nl),
+                    "n_points": ns + nl})
         self.field = np.abs(self.x) <= max(NEAR_FIELD_EXTENT, dft_extent)
         self.depth = np.abs(self.x) <= max(DEPTH_EXTENT, dft_extent)
         self.laplace = ~self.dft
@@ -244,9 +254,11 @@ class CoupledProblem:
         """``angles, u, P`` (solid nodes), ``lv`` (interface nodes) and the two boundaries."""
         angles, u = self.split(z)
         P = self.surface(u)
-        problem = self.interface(P)
-        lv, liquid = problem.liquid(angles)
-        return angles, u, P, lv, liquid, problem.solid_boundary
+        lines = self.system.polylines(angles, origin=P[self.c],
+                                      driven={"wet": (P[self.c::-1], LEFT),
+                                              "dry": (P[self.c:], RIGHT)})
+        boundaries = self.system.boundaries(lines)
+        return angles, u, P, lines["lv"][0], boundaries["liquid"], boundaries["solid"]
 
     def fields(self, z):
         """:meth:`state` of ``z`` with ``R_L``, the stress ``sigma`` and (vectorial) ``F``.
@@ -257,7 +269,7 @@ class CoupledProblem:
         if self._fields is not None and np.array_equal(self._fields[0], z):
             return self._fields[1]
         angles, u, P, lv, liquid, solid = self.state(z)
-        r_L = liquid_vapour_equation(liquid, solid, lv, self.beta)
+        r_L = self.system.equations_at({"lv": (lv, None)}, {"liquid": liquid, "solid": solid})
         sigma = self.stress(P, liquid, solid)
         F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
         fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F)
@@ -280,30 +292,23 @@ class CoupledProblem:
         f = self.fields(z)
         angles, P, lv, liquid, solid, sigma = f.angles, f.P, f.lv, f.liquid, f.solid, f.sigma
         ns, nl = self.n_solid, len(lv) - 1
-        n_points = ns + nl
-        liquid_points = np.concatenate([np.arange(self.c + 1), ns + np.arange(nl)])
-        solid_points = np.arange(ns)[::-1]
-        lv_points = np.concatenate([[self.c], ns + np.arange(nl)])
+        n_points = self.system.n_points
+        boundaries = {"liquid": liquid, "solid": solid}
         field_points = np.flatnonzero(self.field)
 
         # interface equations
-        Lx, Lz = point_derivatives(liquid, lv, liquid_points, lv_points, n_points)
-        Sx, Sz = point_derivatives(solid, lv, solid_points, lv_points, n_points)
+        coefficients, _ = self.system.equation_coefficients()
         rows_x = np.zeros((nl + 1 + 2 * ns, n_points))
         rows_z = np.zeros_like(rows_x)
-        rows_x[:nl + 1] = Lx + self.beta * Sx
-        rows_z[:nl + 1] = Lz + self.beta * Sz
+        rows_x[:nl + 1], rows_z[:nl + 1], ray_lv = self.system.point_rows(
+            boundaries, lv, self.system.equation_points(), coefficients)
 
         # traction t = -sigma n: DFT part of sigma exact, local parts by differences
         normal = self.normals(P)
-        Lx, Lz = point_derivatives(liquid, P[field_points], liquid_points, field_points,
-                                         n_points)
-        Sx, Sz = point_derivatives(solid, P[field_points], solid_points, field_points,
-                                         n_points)
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))
-        dsig_x[field_points] = self.c_L[:, None] * Lx + self.c_S[:, None] * Sx
-        dsig_z[field_points] = self.c_L[:, None] * Lz + self.c_S[:, None] * Sz
+        dsig_x[field_points], dsig_z[field_points], ray_sigma = self.system.point_rows(
+            boundaries, P[field_points], field_points, {"liquid": self.c_L, "solid": self.c_S})
         self._local_stress_derivatives(P, dsig_x, dsig_z)
         dn = self._normal_derivatives(P)
         dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
@@ -316,31 +321,28 @@ class CoupledProblem:
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
             self._vectorial_derivatives(P, f.F, dt)
-            self._depth_derivatives(P, liquid, liquid_points, dt)
+            self._depth_derivatives(P, liquid, self.system.vertex_points("liquid"), dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[nl + 1:] = -self.G @ dt[:, 0]
         rows_z[nl + 1:] = -self.G @ dt[:, 1]
 
-        # chain rule to the unknowns
+        # chain rule to the unknowns (the interface hangs on the contact line, node c)
         jac = np.zeros((nl + 1 + 2 * ns, self.n_angles + 2 * ns))
-        jac[:, :nl], origin_x, origin_z = self.free.angle_derivatives(
-            rows_x[:, ns:], rows_z[:, ns:], angles)
-        solid_x, solid_z = rows_x[:, :ns].copy(), rows_z[:, :ns].copy()
-        solid_x[:, self.c] += origin_x              # the interface hangs on the contact line
-        solid_z[:, self.c] += origin_z
+        ray = self._ray_column(P, liquid, ray_lv["lv"], ray_sigma["lv"])
+        jac[:, :self.n_angles] = self.system.chain(rows_x, rows_z, angles, {"lv": ray})
         if self.horizontal_displacement:
-            jac[:, self.n_angles:self.n_angles + ns] = solid_x
-        jac[:, self.n_angles + ns:] = solid_z
+            jac[:, self.n_angles:self.n_angles + ns] = rows_x[:, :ns]
+        jac[:, self.n_angles + ns:] = rows_z[:, :ns]
         jac[nl + 1:, self.n_angles:] += np.eye(2 * ns) / self.softness
-        jac[:, self.n_angles - 1] = self._ray_column(P, lv, liquid)
         return jac
 
-    def _ray_column(self, P, lv, liquid):
-        """dR/d(far-ray angle), exact: the ray turns the liquid's outgoing ray only
-        (:func:`wetsim.domain.ray_turn_derivative`), which moves ``I_L`` at the interface
-        nodes, the DFT stress and (vectorial) ``F``; ``t`` is linear in both."""
+    def _ray_column(self, P, liquid, d_lv, d_sigma):
+        """dR/d(far-ray angle), exact: the ray turns the liquid's outgoing ray only, which
+        moves ``I_L`` at the interface nodes (``d_lv``), the DFT stress at the field nodes
+        (``d_sigma``, both from :meth:`wetsim.assembly.InterfaceSystem.point_rows`) and
+        (vectorial) ``F``; ``t`` is linear in both."""
         dsigma = np.zeros(self.n_solid)
-        dsigma[self.field] = self.c_L * ray_turn_derivative(liquid, P[self.field])
+        dsigma[self.field] = d_sigma
         dF = None
         if self.transmission == "vectorial":
             dF = np.zeros(self.n_solid)
@@ -351,7 +353,7 @@ class CoupledProblem:
         dt = -dsigma[:, None] * self.normals(P)
         if dF is not None:
             dt += self.vectorial_part(P, dF)
-        return np.concatenate([ray_turn_derivative(liquid, lv), -self.G @ dt.T.ravel()])
+        return np.concatenate([d_lv, -self.G @ dt.T.ravel()])
 
     def _local_stress_derivatives(self, P, dsig_x, dsig_z):
         """Continuum stress: d(tension kappa_j)/d(P_{j-1}, P_j, P_{j+1}) by central differences."""

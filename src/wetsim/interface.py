@@ -23,9 +23,9 @@ The solid enters only through its shape (:class:`SolidShape`): this
 module is the capillary effect "DFT on a given solid", reused by the
 coupled elastic solver.  :class:`FreeInterface` is the geometry that every
 free interface shares (nodes from segment angles, the chain rule to those
-angles and to the point it hangs from) and :func:`liquid_vapour_equation`
-the DFT equation of the liquid-vapour interface; both solvers build on
-them.
+angles and to the point it hangs from) and :func:`liquid_vapour` the DFT
+equation of the liquid-vapour interface, declared to
+:class:`wetsim.assembly.InterfaceSystem` by the rigid, coupled and lens solvers.
 """
 
 import math
@@ -36,7 +36,7 @@ import numpy as np
 
 from wetsim import geometry
 from wetsim.assembly import Domain, Equation, Fixed, InterfaceSystem
-from wetsim.domain import Boundary, domain_integral
+from wetsim.domain import Boundary
 from wetsim.potentials import beta as liquid_solid_ratio
 
 #: 8/3 = pi P_inf: I_L on a flat stretch of the liquid boundary.
@@ -139,13 +139,6 @@ def liquid_vapour(beta, dp=0.0, on="lv", first=0):
     repulsive pressure (units gamma/a) vanishing against the vapour."""
     return Equation(on, first, (("liquid", 1.0), ("solid", beta)),
                     dp - FLAT_BOUNDARY_POTENTIAL)
-
-
-def liquid_vapour_equation(liquid, solid, points, beta, dp=0.0):
-    """``I_L + beta I_S - 8/3 + dp`` at ``points``: zero on the liquid-vapour interface
-    (docs/theory.md section 2.3), ``liquid`` and ``solid`` the domains' boundaries."""
-    return (domain_integral(liquid, points) + beta * domain_integral(solid, points)
-            - FLAT_BOUNDARY_POTENTIAL + dp)
 
 
 def sampled_angles(angles, steps, new_steps):
