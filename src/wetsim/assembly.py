@@ -10,7 +10,8 @@ residual, its exact Jacobian and Newton's method:
   state (an elastic solid's faces, moved by the displacement);
 * **domains** (:class:`Domain`): each bounded by two polylines meeting at the
   line, one walked from infinity to the line (``entry``), one from the line
-  to infinity (``exit``), the domain on the left (:class:`wetsim.domain.Boundary`);
+  to infinity (``exit``), the domain on the left (:class:`wetsim.domain.Boundary`),
+  or by a chain of pieces, polylines and mirror images of them (:class:`Piece`);
 * **equations** (:class:`Equation`): on the nodes of a free interface, a sum
   of the domains' potentials (D3) with constant coefficients plus a constant,
   the form of every sharp-kink DFT condition (docs/theory.md (D10), (D13), (L1)-(L3));
@@ -50,13 +51,30 @@ class Fixed:
 
 
 @dataclass(frozen=True)
+class Piece:
+    """A polyline in a domain's boundary: walked from the line out (or ``reverse``: from
+    its far end in), as it is or as its mirror image ``x -> -x`` (a symmetric drop's far
+    half)."""
+
+    line: str
+    reverse: bool = False
+    mirror: bool = False
+
+
+@dataclass(frozen=True)
 class Domain:
     """A phase bounded by ``entry`` (walked from its far end to the line, its ray the
-    incoming one) and ``exit`` (from the line outwards), the phase on the left."""
+    incoming one) and ``exit`` (from the line outwards), the phase on the left; or by a
+    ``chain`` of :class:`Piece`, each joined to the next at a shared end node (the line, a
+    drop's apex), the first walked in along its ray and the last out along its ray."""
 
     name: str
-    entry: str
-    exit: str
+    entry: str = None
+    exit: str = None
+    chain: tuple = ()
+
+    def pieces(self):
+        return self.chain or (Piece(self.entry, reverse=True), Piece(self.exit))
 
 
 @dataclass(frozen=True)
@@ -70,18 +88,23 @@ class Equation:
     constant: float
 
 
-def point_derivatives(boundary, targets, vertex_points, target_points, n_points):
+def point_derivatives(boundary, targets, vertex_points, target_points, n_points,
+                      mirrored=None):
     """``d I_D(targets) / d(points)``, x and z parts, (M, n_points) each.
 
-    ``vertex_points[k]`` is the point that the boundary's vertex k is,
-    ``target_points[m]`` the point that target m is: a vertex moves its two
-    edges (D9), a target moves through the field (D8), whose gradient is minus
-    the sum of the vertex derivatives (moving everything moves nothing).
+    ``vertex_points[k]`` is the point that the boundary's vertex k is (its mirror image
+    where ``mirrored[k]``), ``target_points[m]`` the point that target m is: a vertex
+    moves its two edges (D9), a target moves through the field (D8), whose gradient is
+    minus the sum of the vertex derivatives (moving everything moves nothing).
     """
     d_dx = np.zeros((len(targets), n_points))
     d_dz = np.zeros((len(targets), n_points))
     vx, vz = vertex_derivatives(boundary, targets)
-    d_dx[:, vertex_points], d_dz[:, vertex_points] = vx, vz
+    if mirrored is None:
+        d_dx[:, vertex_points], d_dz[:, vertex_points] = vx, vz
+    else:          # a point may be two vertices (itself and its mirror image: x -> -x)
+        np.add.at(d_dx.T, vertex_points, np.where(mirrored, -vx, vx).T)
+        np.add.at(d_dz.T, vertex_points, vz.T)
     rows = np.arange(len(targets))
     d_dx[rows, target_points] -= vx.sum(axis=1)
     d_dz[rows, target_points] -= vz.sum(axis=1)
@@ -173,11 +196,25 @@ class InterfaceSystem:
         return lines
 
     def boundaries(self, lines):
-        """``{domain name: Boundary}``: the entry walked in, the exit walked out."""
-        return {domain.name: Boundary(np.concatenate([lines[domain.entry][0][::-1],
-                                                      lines[domain.exit][0][1:]]),
-                                      lines[domain.entry][1], lines[domain.exit][1])
-                for domain in self.domains}
+        """``{domain name: Boundary}``: the pieces of each chain joined, the first one's
+        ray walked in and the last one's walked out."""
+        out = {}
+        for domain in self.domains:
+            pieces = domain.pieces()
+            vertices = [self._walked(lines[piece.line][0], piece) for piece in pieces]
+            vertices = np.concatenate([vertices[0]] + [v[1:] for v in vertices[1:]])
+            first, last = pieces[0], pieces[-1]
+            out[domain.name] = Boundary(vertices, self._walked(lines[first.line][1], first),
+                                        self._walked(lines[last.line][1], last))
+        return out
+
+    @staticmethod
+    def _walked(values, piece):
+        """Nodes (N, 2) or a direction (2,) of a polyline as ``piece`` walks it."""
+        values = np.asarray(values, dtype=float)
+        if piece.mirror:
+            values = values * np.array([-1.0, 1.0])
+        return values[::-1] if piece.reverse and values.ndim == 2 else values
 
     def _targets(self, lines):
         return np.concatenate([lines[eq.on][0][eq.first:] for eq, _ in self.rows])
@@ -188,10 +225,18 @@ class InterfaceSystem:
                                for eq, _ in self.rows])
 
     def vertex_points(self, domain):
-        """The point of every vertex of the boundary of ``domain`` (a name)."""
-        declared = next(d for d in self.domains if d.name == domain)
-        return np.concatenate([self.points[declared.entry][::-1], [self.origin_point],
-                               self.points[declared.exit]])
+        """The point of every vertex of the boundary of ``domain`` (a name), and whether
+        that vertex is the point's mirror image (None when no piece is mirrored)."""
+        pieces = next(d for d in self.domains if d.name == domain).pieces()
+        points, mirrored = [], []
+        for k, piece in enumerate(pieces):
+            nodes = np.concatenate([[self.origin_point], self.points[piece.line]])
+            nodes = nodes[::-1] if piece.reverse else nodes
+            nodes = nodes if k == 0 else nodes[1:]
+            points.append(nodes)
+            mirrored.append(np.full(len(nodes), piece.mirror))
+        mirrored = np.concatenate(mirrored)
+        return np.concatenate(points), (mirrored if mirrored.any() else None)
 
     def equation_coefficients(self):
         """``{domain: coefficient per equation row}``, and the constant of every row."""
@@ -232,19 +277,23 @@ class InterfaceSystem:
             boundary = boundaries[domain.name]
             c = np.broadcast_to(np.asarray(coefficients[domain.name], dtype=float),
                                 (len(targets),))
-            if domain.entry in self.fixed and domain.exit in self.fixed:
+            if all(piece.line in self.fixed for piece in domain.pieces()):
                 gradient = domain_gradient(boundary, targets)     # only the targets move
                 rows_x[np.arange(len(targets)), target_points] += c * gradient[:, 0]
                 rows_z[np.arange(len(targets)), target_points] += c * gradient[:, 1]
                 continue
-            d_dx, d_dz = point_derivatives(boundary, targets, self.vertex_points(domain.name),
-                                           target_points, self.n_points)
+            points, mirrored = self.vertex_points(domain.name)
+            d_dx, d_dz = point_derivatives(boundary, targets, points, target_points,
+                                           self.n_points, mirrored)
             rows_x += c[:, None] * d_dx
             rows_z += c[:, None] * d_dz
-            if domain.exit in ray:
-                ray[domain.exit] += c * ray_turn_derivative(boundary, targets)
-            if domain.entry in ray:
-                ray[domain.entry] += c * incoming_ray_turn_derivative(boundary, targets)
+            first, last = domain.pieces()[0], domain.pieces()[-1]
+            turn = {True: -1.0, False: 1.0}          # a mirror image turns the other way
+            if last.line in ray:
+                ray[last.line] += turn[last.mirror] * c * ray_turn_derivative(boundary, targets)
+            if first.line in ray:
+                ray[first.line] += (turn[first.mirror] * c
+                                    * incoming_ray_turn_derivative(boundary, targets))
         return rows_x, rows_z, ray
 
     def chain(self, rows_x, rows_z, z, ray):

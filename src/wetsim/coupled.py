@@ -321,7 +321,7 @@ class CoupledProblem:
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
             self._vectorial_derivatives(P, f.F, dt)
-            self._depth_derivatives(P, liquid, self.system.vertex_points("liquid"), dt)
+            self._depth_derivatives(P, liquid, self.system.vertex_points("liquid")[0], dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[nl + 1:] = -self.G @ dt[:, 0]
         rows_z[nl + 1:] = -self.G @ dt[:, 1]
