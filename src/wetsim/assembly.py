@@ -128,8 +128,9 @@ class InterfaceSystem:
     """
 
     def __init__(self, origin, free, fixed, domains, equations, gauge=None, driven=None,
-                 layout=None):
+                 layout=None, axis=0.0):
         self.origin = None if origin is None else np.asarray(origin, dtype=float)
+        self.axis = axis                          # mirror images: x -> 2 axis - x
         self.free = dict(free)
         self.fixed = dict(fixed)
         self.driven = dict(driven or {})          # name -> number of nodes beyond the line
@@ -204,17 +205,22 @@ class InterfaceSystem:
             vertices = [self._walked(lines[piece.line][0], piece) for piece in pieces]
             vertices = np.concatenate([vertices[0]] + [v[1:] for v in vertices[1:]])
             first, last = pieces[0], pieces[-1]
-            out[domain.name] = Boundary(vertices, self._walked(lines[first.line][1], first),
-                                        self._walked(lines[last.line][1], last))
+            out[domain.name] = Boundary(vertices, self._turned(lines[first.line][1], first),
+                                        self._turned(lines[last.line][1], last))
         return out
 
-    @staticmethod
-    def _walked(values, piece):
-        """Nodes (N, 2) or a direction (2,) of a polyline as ``piece`` walks it."""
-        values = np.asarray(values, dtype=float)
+    def _walked(self, nodes, piece):
+        """Nodes (N, 2) of a polyline as ``piece`` walks it."""
+        nodes = np.asarray(nodes, dtype=float)
         if piece.mirror:
-            values = values * np.array([-1.0, 1.0])
-        return values[::-1] if piece.reverse and values.ndim == 2 else values
+            nodes = nodes * np.array([-1.0, 1.0]) + np.array([2.0 * self.axis, 0.0])
+        return nodes[::-1] if piece.reverse else nodes
+
+    @staticmethod
+    def _turned(direction, piece):
+        """The ray direction of a polyline as ``piece`` walks it."""
+        return np.asarray(direction, dtype=float) * (np.array([-1.0, 1.0]) if piece.mirror
+                                                     else 1.0)
 
     def _targets(self, lines):
         return np.concatenate([lines[eq.on][0][eq.first:] for eq, _ in self.rows])

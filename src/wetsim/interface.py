@@ -94,6 +94,8 @@ class FreeInterface:
     """A free interface hung from a point (docs/theory.md section 2.4): segments of fixed
     arclengths ``steps`` whose directions are unknowns, then a straight ray of unknown
     direction.  The unknowns are ``angles``: the segment directions, then the ray's (rad).
+    Without ``ray`` the interface ends at its last node (a drop's apex), and its steps
+    may be scaled (a cap whose length is an unknown).
 
     The geometry that every free interface shares, whatever equation it obeys: its nodes,
     and the chain rule from derivatives with respect to its nodes to derivatives with
@@ -101,28 +103,31 @@ class FreeInterface:
     """
 
     steps: np.ndarray
+    ray: bool = True
 
     @property
     def n_unknowns(self):
-        return len(self.steps) + 1
+        return len(self.steps) + self.ray
 
-    def nodes(self, origin, angles):
-        """Nodes from ``origin`` along the segment directions ``angles[:-1]``."""
-        segment_angles = angles[:-1]
-        steps = self.steps[:, None] * np.column_stack([np.cos(segment_angles),
-                                                       np.sin(segment_angles)])
+    def nodes(self, origin, angles, scale=1.0):
+        """Nodes from ``origin`` along the segment directions (the first ``len(steps)`` of
+        ``angles``), steps times ``scale``."""
+        segment_angles = angles[:len(self.steps)]
+        steps = (scale * self.steps)[:, None] * np.column_stack([np.cos(segment_angles),
+                                                                 np.sin(segment_angles)])
         return origin + np.concatenate([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
 
-    def angle_derivatives(self, d_dx, d_dz, angles):
+    def angle_derivatives(self, d_dx, d_dz, angles, scale=1.0):
         """``(d/d segment angles, d/d origin_x, d/d origin_z)`` of quantities whose
         derivatives with respect to the nodes 1..N are the columns of ``d_dx``, ``d_dz``:
         node j moves with every segment k < j (the columns summed from the far end), and
         the whole interface with its origin."""
         tail_x = np.cumsum(d_dx[:, ::-1], axis=1)[:, ::-1]
         tail_z = np.cumsum(d_dz[:, ::-1], axis=1)[:, ::-1]
-        segment_angles = angles[:-1]
-        return (self.steps * (-np.sin(segment_angles) * tail_x
-                              + np.cos(segment_angles) * tail_z), tail_x[:, 0], tail_z[:, 0])
+        segment_angles = angles[:len(self.steps)]
+        return (scale * self.steps * (-np.sin(segment_angles) * tail_x
+                                      + np.cos(segment_angles) * tail_z),
+                tail_x[:, 0], tail_z[:, 0])
 
     def straight(self, angle):
         """Angles of a straight interface in the direction ``angle``."""

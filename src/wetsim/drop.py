@@ -1,0 +1,227 @@
+"""A finite two-dimensional drop on a rigid flat solid (docs/theory.md section 4.6).
+
+The drop is symmetric about its axis; the right contact line sits at the origin (so that
+the numbers near it keep their digits) and the axis at ``x = -R`` (``R`` the half-width).  The cap is a free interface from the right line to the apex on the axis,
+its mirror image the left half.  The liquid is bounded (the drop), so its potential is
+written with two unbounded domains, ``I_L = I_W - I_S``: ``W`` lies below the outer
+surface (the dry solid, the cap, the mirrored cap, the mirrored dry solid), ``S`` is the
+solid.  The cap obeys the liquid-vapour condition (D10) with the Laplace pressure
+``dp`` (units gamma/a), an unknown:
+
+    DFT, within CAP_DFT_EXTENT of the line:  I_W - (1 - beta) I_S - 8/3 + dp = 0   (P1)
+    beyond (continuum):                      dp - kappa - (1 - beta) I_S      = 0   (P2)
+
+``kappa`` the cap's curvature (three nodes; the apex's neighbour is its mirror image):
+``I_W -> 8/3 - kappa`` on a gently curved boundary far from the line (D14), and
+``I_S`` stays exact.  The cap's nodes sit at fixed fractions of its arclength ``L``,
+an unknown with ``dp``: with the apex on the axis, ``x_apex = 0`` (P3), the unknowns
+(segment directions, ``L``, ``dp``) and the equations balance.  The geometry is a
+declaration of :mod:`wetsim.assembly` (the cap driven by this module's unknowns,
+the domains chains with mirror images); Newton starts from the circle at Young's angle.
+"""
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from wetsim import geometry
+from wetsim.assembly import Domain, Fixed, InterfaceSystem, Piece
+from wetsim.domain import domain_gradient, domain_integral
+from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface
+from wetsim.newton import newton
+from wetsim.potentials import beta as liquid_solid_ratio
+
+#: The cap obeys the DFT condition (P1) within this arclength of the line (a), where its
+#: nodes are at most DFT_SPACING times the resolution's spacing at the line apart; the
+#: continuum (P2) beyond.
+CAP_DFT_EXTENT = 50.0
+DFT_SPACING = 2.0
+#: Finite-difference step of the curvature's derivatives, a.
+LOCAL_STEP = 1e-7
+#: The apparent angle's circle is fitted to the cap beyond this distance from the line
+#: (a) and beyond this fraction of the half-width.
+MACRO_DISTANCE = 10.0
+MACRO_FRACTION = 0.1
+
+MIRROR = np.array([-1.0, 1.0])
+
+
+def circle_fit(points):
+    """``(z_c, R_c)`` of the circle centred on the axis ``x = 0``,
+    ``x^2 + (z - z_c)^2 = R_c^2``, that fits ``points`` (M, 2) best (linear least squares
+    in ``z_c`` and ``R_c^2 - z_c^2``)."""
+    x, z = points.T
+    matrix = np.column_stack([2.0 * z, np.ones_like(z)])
+    (z_c, c), *_ = np.linalg.lstsq(matrix, x ** 2 + z ** 2, rcond=None)
+    return float(z_c), float(math.sqrt(c + z_c ** 2))
+
+
+@dataclass
+class DropSolution:
+    """The cap in equilibrium and the numbers that say how far to trust it."""
+
+    z: np.ndarray                # unknowns: segment directions, cap length, dp
+    cap: np.ndarray              # nodes from the right line to the apex, a
+    laplace_pressure: float      # dp, gamma/a
+    residual: float
+    iterations: int
+    converged: bool
+    wall_time: float
+    stop: str = "converged"
+    history: list = field(default_factory=list)
+
+
+class DropProblem:
+    """A drop of half-width ``R`` (a) on a rigid flat solid at one resolution."""
+
+    def __init__(self, theta_Y, gamma_SV, half_width, resolution):
+        self.theta_Y = theta_Y
+        self.gamma_SV = gamma_SV
+        self.beta = float(liquid_solid_ratio(theta_Y))
+        self.half_width = half_width
+        self.resolution = resolution
+        self.line = np.zeros(2)
+        self.nominal_length = half_width * theta_Y / math.sin(theta_Y)  # Young's circle
+        s = resolution.arclengths(extent=self.nominal_length,
+                                  capped_until=min(CAP_DFT_EXTENT, self.nominal_length),
+                                  cap=DFT_SPACING * resolution.spacing_at_line)
+        self.fractions = s / s[-1]
+        self.cap = FreeInterface(np.diff(self.fractions), ray=False)
+        n = len(self.cap.steps)
+        self.dft = s <= CAP_DFT_EXTENT               # cap nodes 0..n under (P1)
+        self.continuum = np.flatnonzero(~self.dft)
+        self.system = InterfaceSystem(
+            self.line, {}, {"dry": Fixed(self.line[None, :], np.array([1.0, 0.0]))},
+            (Domain("inside", chain=(Piece("dry", reverse=True), Piece("cap"),
+                                     Piece("cap", reverse=True, mirror=True),
+                                     Piece("dry", mirror=True))),
+             Domain("solid", chain=(Piece("dry", reverse=True), Piece("dry", mirror=True)))),
+            (), driven={"cap": n}, axis=-half_width)
+        self.n_unknowns = n + 2
+
+    # -- geometry --------------------------------------------------------
+    def split(self, z):
+        """``(segment directions, cap length, dp)``."""
+        n = len(self.cap.steps)
+        return z[:n], z[n], z[n + 1]
+
+    def nodes(self, z):
+        angles, length, _ = self.split(z)
+        return self.cap.nodes(self.line, angles, length)
+
+    def mirrored(self, points):
+        """Mirror images ``x -> -2 R - x`` about the axis."""
+        return points * MIRROR - np.array([2.0 * self.half_width, 0.0])
+
+    def boundaries(self, nodes):
+        lines = {"dry": (self.line[None, :], np.array([1.0, 0.0])), "cap": (nodes, None)}
+        return self.system.boundaries(lines)
+
+    def curvature(self, nodes):
+        """``kappa`` at the continuum nodes, > 0 for the convex cap (the apex's far
+        neighbour is the mirror image of its near one)."""
+        extended = np.concatenate([nodes, self.mirrored(nodes[-2:-1])])
+        j = self.continuum
+        return -geometry.menger_curvature(extended[j - 1], extended[j], extended[j + 1])
+
+    # -- residual and Jacobian -------------------------------------------
+    def residual(self, z):
+        nodes = self.nodes(z)
+        dp = self.split(z)[2]
+        boundaries = self.boundaries(nodes)
+        solid_term = (self.beta - 1.0) * domain_integral(boundaries["solid"], nodes)
+        r = np.empty(self.n_unknowns)
+        r[:-1] = dp + solid_term
+        dft = np.flatnonzero(self.dft)
+        r[dft] += domain_integral(boundaries["inside"], nodes[dft]) - FLAT_BOUNDARY_POTENTIAL
+        r[self.continuum] -= self.curvature(nodes)
+        r[-1] = nodes[-1, 0] + self.half_width         # (P3): the apex on the axis
+        return r
+
+    def jacobian(self, z):
+        """Exact for the DFT rows (:meth:`wetsim.assembly.InterfaceSystem.point_rows`),
+        central differences for the curvature, then the chain rule to the unknowns."""
+        angles, length, _ = self.split(z)
+        nodes = self.nodes(z)
+        boundaries = self.boundaries(nodes)
+        n_rows, n_points = self.n_unknowns, self.system.n_points
+        points = np.concatenate([[0], self.system.points["cap"]])   # of the cap's nodes
+        rows_x = np.zeros((n_rows, n_points))
+        rows_z = np.zeros_like(rows_x)
+        dft = np.flatnonzero(self.dft)
+        rows_x[dft], rows_z[dft], _ = self.system.point_rows(
+            boundaries, nodes[dft], points[dft], {"inside": 1.0})
+        gradient = (self.beta - 1.0) * domain_gradient(boundaries["solid"], nodes)
+        rows_x[np.arange(len(nodes)), points] += gradient[:, 0]
+        rows_z[np.arange(len(nodes)), points] += gradient[:, 1]
+        self._curvature_derivatives(nodes, points, rows_x, rows_z)
+        rows_x[-1, points[-1]] = 1.0
+        jac = np.zeros((n_rows, self.n_unknowns))
+        cap = points[1:]
+        jac[:, :len(angles)] = self.cap.angle_derivatives(rows_x[:, cap], rows_z[:, cap],
+                                                          angles, length)[0]
+        jac[:, len(angles)] = (rows_x[:, cap] @ (nodes[1:, 0] - self.line[0])
+                               + rows_z[:, cap] @ nodes[1:, 1]) / length
+        jac[:-1, -1] = 1.0
+        return jac
+
+    def _curvature_derivatives(self, nodes, points, rows_x, rows_z):
+        """``-d kappa_j / d(nodes j-1, j, j+1)`` into the continuum rows, by central
+        differences moving every third node at once (a row feels its three nodes only;
+        the apex's mirrored neighbour moves with node n-1, its x mirrored)."""
+        last = len(nodes) - 1
+        rows = self.continuum
+        for colour in range(3):
+            moved = np.arange(1 + (colour - 1) % 3, last + 1, 3)    # nodes k = colour mod 3
+            owner = rows + (colour - rows + 1) % 3 - 1              # the row's moved node
+            real = (owner >= 1) & (owner <= last)
+            for coord, target in ((0, rows_x), (1, rows_z)):
+                plus, minus = nodes.copy(), nodes.copy()
+                plus[moved, coord] += LOCAL_STEP
+                minus[moved, coord] -= LOCAL_STEP
+                change = (self.curvature(plus) - self.curvature(minus)) / (2 * LOCAL_STEP)
+                target[rows[real], points[owner[real]]] -= change[real]
+
+    # -- start and solve --------------------------------------------------
+    def circle_start(self, theta=None):
+        """The circular cap of contact angle ``theta`` (Young's by default) through the
+        lines: segment directions of its chords, its arclength, dp = 1/R_c."""
+        theta = self.theta_Y if theta is None else theta
+        radius = self.half_width / math.sin(theta)
+        s = self.fractions * radius * theta
+        angles = math.pi - theta + 0.5 * (s[1:] + s[:-1]) / radius
+        chord = 2.0 * radius * np.sin(0.5 * np.diff(s) / radius)
+        return np.concatenate([angles, [chord.sum()], [1.0 / radius]])
+
+    def solve(self, z0=None, deadline=None):
+        """Newton from ``z0`` (Young's circle by default); never raises."""
+        start = time.perf_counter()
+        z0 = self.circle_start() if z0 is None else z0
+        z, norm, iterations, history, stop = newton(
+            self.residual, self.jacobian, z0, self.resolution.tolerance,
+            self.resolution.max_iterations, (len(self.cap.steps), 0.3), deadline=deadline)
+        return DropSolution(z, self.nodes(z), float(self.split(z)[2]), norm, iterations,
+                            stop == "converged", time.perf_counter() - start, stop, history)
+
+    # -- measurements -----------------------------------------------------
+    def arclengths(self, solution):
+        return self.fractions * self.split(solution.z)[1]
+
+    def macro(self, solution):
+        """``(theta_macro, R_c)``: the circle fitted to the cap beyond MACRO_DISTANCE and
+        MACRO_FRACTION of the half-width from the line, its angle with the surface z = 0."""
+        s = self.arclengths(solution)
+        far = s >= max(MACRO_DISTANCE, MACRO_FRACTION * self.half_width)
+        z_c, radius = circle_fit(solution.cap[far] + np.array([self.half_width, 0.0]))
+        return math.acos(-z_c / radius), radius
+
+    def local_angle(self, solution, ell):
+        """The cap's angle with the surface on its chord from the line to arclength ``ell``."""
+        direction = geometry.chord_angle(solution.cap, None, ell)
+        return math.pi - direction
+
+    def micro_angle(self, solution):
+        """The angle of the first cap segment with the surface."""
+        return math.pi - self.split(solution.z)[0][0]
