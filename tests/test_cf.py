@@ -23,6 +23,7 @@ KINDS = {
                                                     "transmission": "vectorial"}},
     "analytic_lens": {"model": "analytic", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
     "dft_lens": {"model": "dft", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
+    "dft_drop": {"model": "dft", "substrate": {"kind": "rigid"}, "drop": {"half_width": 50}},
 }
 
 

@@ -168,11 +168,12 @@ def package_copy(tmp_path):
 
 @pytest.mark.parametrize("module, changed", [
     ("elastic", {"dft_coupled"}),
-    ("interface", {"dft_rigid", "dft_coupled", "dft_lens"}),
-    ("assembly", {"dft_rigid", "dft_coupled", "dft_lens"}),
+    ("interface", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
+    ("assembly", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
     ("lens", {"dft_lens"}),
+    ("drop", {"dft_drop"}),
     ("wedge", {"analytic", "dft_lens"}),
-    ("solver", {"analytic", "dft_rigid", "dft_coupled", "dft_lens"}),
+    ("solver", {"analytic", "dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
     ("plotting", set()),
     ("scenes", set()),
 ])

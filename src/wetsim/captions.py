@@ -26,7 +26,8 @@ from wetsim.status import LINEAR_ELASTICITY_LIMIT
 MAX_LISTED = 6
 #: Coordinates that name a case, and how a caption writes them.
 CASE_DIMS = {"transmission": "", "theta_Y": "theta_Y", "gamma_SV": "gamma_SV",
-             "softness": "softness", "h_over_a": "h/a", "substrate_angle": "theta_S"}
+             "softness": "softness", "h_over_a": "h/a", "substrate_angle": "theta_S",
+             "half_width": "R/a"}
 
 
 def number(value):

@@ -29,7 +29,7 @@ import numpy as np
 from wetsim import geometry
 from wetsim.assembly import Domain, Fixed, InterfaceSystem, Piece
 from wetsim.domain import domain_gradient, domain_integral
-from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface
+from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface, sampled_angles
 from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
 
@@ -205,7 +205,21 @@ class DropProblem:
         return DropSolution(z, self.nodes(z), float(self.split(z)[2]), norm, iterations,
                             stop == "converged", time.perf_counter() - start, stop, history)
 
+    def sampled(self, other, z):
+        """The state of this problem nearest to the state ``z`` of ``other`` (another
+        resolution): the cap's directions resampled at this one's arclengths
+        (:func:`wetsim.interface.sampled_angles`), its length and dp kept."""
+        angles, length, dp = other.split(z)
+        resampled = sampled_angles(np.append(angles, math.pi), length * other.cap.steps,
+                                   length * self.cap.steps)[:-1]
+        return np.concatenate([resampled, [length, dp]])
+
     # -- measurements -----------------------------------------------------
+    def area(self, solution):
+        """The drop's area (a^2): twice the area under the cap (trapezoids)."""
+        x, z = solution.cap.T
+        return float(np.sum(0.5 * (z[1:] + z[:-1]) * (x[:-1] - x[1:])) * 2.0)
+
     def arclengths(self, solution):
         return self.fractions * self.split(solution.z)[1]
 

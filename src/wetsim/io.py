@@ -55,7 +55,7 @@ from wetsim.status import STATUSES
 CONVENTIONS = "CF-1.11"
 SOURCE = f"wetsim {wetsim.__version__}"
 PARAMETER_DIMS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h_over_a",
-                  "substrate_angle")
+                  "substrate_angle", "half_width")
 
 #: name -> (units, long_name) of every coordinate and variable wetsim writes.  Lengths are
 #: in units of the molecular cut-off a: their units are "1" and their long name ends in
@@ -68,6 +68,18 @@ METADATA = {
     "softness": ("1", "elasto-capillary number gamma/(E a)"),
     "h_over_a": ("1", "elastic layer thickness / a (inf: half-space)"),
     "substrate_angle": ("rad", "opening angle of the undeformed solid (pi: flat)"),
+    "half_width": ("1", "half-width of a finite drop / a (inf: the semi-infinite wedge)"),
+    "theta_macro": ("rad", "drop: apparent angle of the circle fitted to the cap beyond "
+                    "10 a and 10 % of the half-width from the line, against the surface"),
+    "theta_macro_error": ("rad", "estimated discretisation error of theta_macro (Richardson "
+                          "from 2 and 4 times the spacing)"),
+    "macro_radius": ("1", "drop: radius of the circle fitted to the cap / a"),
+    "laplace_pressure": ("1", "drop: Laplace pressure, the liquid's above the vapour's / "
+                         "(gamma/a)"),
+    "laplace_pressure_error": ("1", "estimated discretisation error of laplace_pressure / "
+                               "(gamma/a) (Richardson from 2 and 4 times the spacing)"),
+    "apex_height": ("1", "drop: height of the apex above the undeformed surface / a"),
+    "drop_area": ("1", "drop: area of the liquid / a^2"),
     "theta_L": ("rad", "liquid angle, far-field liquid-vapour direction to the wet solid"),
     "theta_S": ("rad", "solid angle between the wet and the dry solid faces"),
     "theta_SL": ("rad", "inclination of the wet solid face against the undeformed surface"),

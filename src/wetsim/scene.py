@@ -12,6 +12,8 @@ written as a mapping (YAML or JSON)::
       h_over_a: 1000           # layer thickness / a, in (1, inf]; inf = half-space
       transmission: normal     # normal | vectorial
       horizontal_displacement: false  # dft: surface moved by u_x too (default: heights u_z(x))
+    drop: {half_width: 1000}   # dft, rigid flat solid: a finite 2-D drop, contact lines at
+                               # +-R (units of a); absent: the semi-infinite wedge
     measure_distance: 1.0      # arclength (units of a) of the chords that define the angles
     closure_k: 0.477           # prefactor of the closure eq. 4 (analytic model)
     resolution: default        # dft: a preset (fast, default, accurate), explicit values,
@@ -39,7 +41,7 @@ from wetsim.resolution import PRESETS, Resolution, preset_name, resolution_from
 from wetsim.validation import ParameterError, check_choice, check_keys, check_number
 from wetsim.wedge import FLAMANT_K, TRANSMISSIONS
 
-__all__ = ["Case", "Elastic", "ParameterError", "Rigid", "case_from_mapping"]
+__all__ = ["Case", "Drop", "Elastic", "Liquid", "ParameterError", "Rigid", "case_from_mapping"]
 
 MODELS = ("analytic", "dft")
 #: The coupled DFT-elasticity solver: largest softness, transmission models.
@@ -77,6 +79,14 @@ class Liquid:
 
 
 @dataclass(frozen=True)
+class Drop:
+    """A finite two-dimensional drop of half-width R (a), its contact lines at x = +-R
+    (docs/theory.md section 4.6)."""
+
+    half_width: float
+
+
+@dataclass(frozen=True)
 class Case:
     """One fully specified, validated case."""
 
@@ -87,6 +97,7 @@ class Case:
     measure_distance: float = 1.0
     closure_k: float = FLAMANT_K
     resolution: Resolution = PRESETS["default"]
+    drop: Drop | None = None
 
     @property
     def gamma_SL(self):
@@ -120,6 +131,8 @@ class Case:
         case)."""
         if self.model == "analytic":
             return "analytic"
+        if self.drop is not None:
+            return "dft_drop"
         return {"rigid": "dft_rigid", "lens": "dft_lens"}.get(self.kind, "dft_coupled")
 
     @property
@@ -137,7 +150,13 @@ class Case:
             "softness": self.softness,
             "h_over_a": self.h_over_a,
             "substrate_angle": self.substrate_angle,
+            "half_width": self.half_width,
         }
+
+    @property
+    def half_width(self):
+        """The drop's half-width, a (inf: the semi-infinite wedge)."""
+        return math.inf if self.drop is None else self.drop.half_width
 
     def to_mapping(self):
         """Plain mapping that :func:`case_from_mapping` reads back to an equal case."""
@@ -151,6 +170,8 @@ class Case:
         closure; the DFT never uses the closure.
         """
         mapping = self.to_mapping()
+        if self.drop is None:
+            del mapping["drop"]
         if self.model == "analytic":
             del mapping["resolution"], mapping["measure_distance"]
             if self.substrate.kind == "rigid":
@@ -185,6 +206,9 @@ class Case:
             numbers += [self.softness, self.h_over_a]
         parts = [self.model, f"tY{format_value(self.theta_Y)}",
                  f"gSV{format_value(self.gamma_SV)}", substrate]
+        if self.drop is not None:
+            parts.append(f"R{format_value(self.half_width)}")
+            numbers.append(self.half_width)
         identity = self.identity()
         exact = True
         if "resolution" in identity:
@@ -220,6 +244,27 @@ def format_value(value):
 def format_is_exact(value):
     """True when :func:`format_value` gives ``value`` exactly."""
     return value == math.pi or math.isinf(value) or float(f"{value:.6g}") == value
+
+
+def drop_from_mapping(mapping, where):
+    """A :class:`Drop` from ``{half_width: R}``, or None (absent: the wedge)."""
+    if mapping is None:
+        return None
+    check_keys(mapping, {"half_width"}, where)
+    if "half_width" not in mapping:
+        raise ParameterError(f"{where}.half_width is required (units of a)")
+    return Drop(check_number("half_width", mapping["half_width"], f"{where}.half_width"))
+
+
+def check_drop(case, where):
+    """A drop is solved by the DFT on a rigid flat solid (so far)."""
+    if case.model != "dft":
+        raise ParameterError(f"{where}: a drop needs model dft (the analytic wedge model has "
+                             f"no finite size), got model {case.model!r}")
+    if case.substrate.kind != "rigid" or case.substrate_angle != math.pi:
+        raise ParameterError(
+            f"{where}: a drop sits on a rigid flat solid (substrate kind rigid, theta_S = pi); "
+            f"the drop on an elastic layer is not built yet")
 
 
 def refuse_solid_keys(mapping, where):
@@ -267,7 +312,7 @@ def case_from_mapping(mapping, where="case"):
     gamma_SL = gamma_SV - cos theta_Y is not positive.
     """
     check_keys(mapping, {"model", "theta_Y", "gamma_SV", "substrate", "measure_distance",
-                         "closure_k", "resolution"}, where)
+                         "closure_k", "resolution", "drop"}, where)
     for key in ("theta_Y", "gamma_SV", "substrate"):
         if key not in mapping:
             raise ParameterError(f"{where}.{key} is required")
@@ -283,7 +328,10 @@ def case_from_mapping(mapping, where="case"):
         closure_k=check_number("closure_k", mapping.get("closure_k", FLAMANT_K),
                                f"{where}.closure_k"),
         resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution", kind),
+        drop=drop_from_mapping(mapping.get("drop"), f"{where}.drop"),
     )
+    if case.drop is not None:
+        check_drop(case, f"{where}.drop")
     if case.model == "dft" and case.substrate.kind == "elastic":
         if not case.softness <= DFT_MAX_SOFTNESS:
             raise ParameterError(

@@ -137,7 +137,7 @@ BENCHMARKED_SOFTNESS = 1e4
 BENCHMARKED_H_OVER_A = 1e4
 #: Key abbreviations of study names (as in case ids).
 STUDY_LABELS = {"model": "", "transmission": "", "theta_Y": "tY", "gamma_SV": "gSV",
-                "softness": "s", "h_over_a": "h", "substrate_angle": "tS"}
+                "softness": "s", "h_over_a": "h", "substrate_angle": "tS", "half_width": "R"}
 
 
 def rounded(value):
@@ -814,7 +814,7 @@ def scene_studies(scene):
 
     Each study holds one model and one substrate kind and tiles a
     Cartesian grid over Case.coordinates() (model, transmission, theta_Y,
-    gamma_SV, softness, h_over_a, substrate_angle), so that it combines into
+    gamma_SV, softness, h_over_a, substrate_angle, half_width), so that it combines into
     one dataset without holes.  A pure function of the scene.
     """
     return scene.plan().studies()

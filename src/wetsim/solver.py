@@ -23,6 +23,7 @@ from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
+from wetsim.drop import DropProblem
 from wetsim.lens import LensProblem
 from wetsim.scene import Case
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
@@ -397,8 +398,67 @@ def solve_dft_lens(case, deadline=None):
                       profiles=profiles, status=status, reason=reason)
 
 
+def _drop(case, resolution, deadline, near=None):
+    """``(problem, solution)``: Newton from Young's circle, or, given ``near = (problem,
+    solution)`` at another resolution, from that solution resampled."""
+    problem = DropProblem(case.theta_Y, case.gamma_SV, case.half_width, resolution)
+    start = None if near is None else problem.sampled(near[0], near[1].z)
+    return problem, problem.solve(start, deadline)
+
+
+def solve_dft_drop(case, deadline=None):
+    """Sharp-kink DFT drop of half-width R on a rigid flat solid (wetsim.drop).
+
+    The apparent angle, the angle at ``measure_distance`` and the Laplace pressure carry
+    Richardson errors from solves at 2 and 4 times the spacing, each from the solution
+    resampled on its nodes.
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    problem, drop = _drop(case, resolution, deadline)
+    near = (problem, drop)
+    coarse_problem, coarse = _drop(case, resolution.refined(0.5), deadline, near)
+    coarser_resolution = _coarser(resolution)
+    coarser_problem, coarser = (_drop(case, coarser_resolution, deadline, near)
+                                if coarser_resolution else (None, None))
+    ell = case.measure_distance
+
+    def measured(problem, result):
+        """theta_macro, theta_L at ell, dp (NaN where the solve failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 3
+        return (problem.macro(result)[0], problem.local_angle(result, ell),
+                result.laplace_pressure)
+
+    theta_macro, radius = problem.macro(drop)
+    estimates = [_richardson_error(*triple) for triple in zip(
+        measured(problem, drop), measured(coarse_problem, coarse),
+        measured(coarser_problem, coarser))]
+    values = {
+        "theta_L": problem.local_angle(drop, ell), "theta_S": math.pi, "theta_SL": 0.0,
+        "theta_SV": 0.0, "theta_micro": problem.micro_angle(drop), "theta_macro": theta_macro,
+        "macro_radius": radius, "laplace_pressure": drop.laplace_pressure,
+        "apex_height": float(drop.cap[-1, 1]), "drop_area": problem.area(drop),
+        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
+        "theta_L_order": estimates[1][1], "laplace_pressure_error": estimates[2][0],
+        "measure_distance": ell, **_resolution_values(resolution, len(drop.cap)),
+    }
+    R = case.half_width
+    cap = drop.cap + np.array([R, 0.0])           # drop-centred: the axis at x = 0
+    extent = resolution.extent
+    profiles = _interface_profiles(cap, np.array([[R, 0.0], [0.0, 0.0]]),
+                                   np.array([[R, 0.0], [R + extent, 0.0]]))
+    status, reason = _status(drop, coarse, resolution, lambda result: "drop Newton")
+    return CaseResult(case, values, converged=status == "converged", residual=drop.residual,
+                      iterations=drop.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe() + f"; a drop, {len(drop.cap)} cap nodes",
+                      profiles=profiles, status=status, reason=reason)
+
+
 def solve_dft(case, deadline=None, progress=None):
-    """Sharp-kink DFT model on a rigid wedge, on the elastic layer or on a liquid."""
+    """Sharp-kink DFT model on a rigid wedge, on the elastic layer, on a liquid, or a drop."""
+    if case.drop is not None:
+        return solve_dft_drop(case, deadline)
     if case.substrate.kind == "liquid":
         return solve_dft_lens(case, deadline)
     if case.substrate.kind == "rigid" or case.softness == 0.0:

@@ -25,7 +25,7 @@ def _elastic_series(ds):
     for values in itertools.product(ds.model.values, ds.transmission.values, ds.theta_Y.values,
                                     ds.gamma_SV.values, ds.h_over_a.values):
         selection = dict(zip(("model", "transmission", "theta_Y", "gamma_SV", "h_over_a"), values))
-        series = ds.sel(selection).squeeze("substrate_angle")
+        series = ds.sel(selection).squeeze(("substrate_angle", "half_width"))
         if np.isfinite(series.theta_L.values).any():
             yield selection, series
 
@@ -271,7 +271,7 @@ def lens_cases(datasets):
         if not (is_lens(ds) and "dft" in ds.model.values):
             continue
         lenses = ds.sel(model="dft").squeeze(("transmission", "softness", "h_over_a",
-                                              "substrate_angle"))
+                                              "substrate_angle", "half_width"))
         for theta_Y in lenses.theta_Y.values:
             for gamma_SV in lenses.gamma_SV.values:
                 case = lenses.sel(theta_Y=theta_Y, gamma_SV=gamma_SV)
@@ -289,7 +289,8 @@ def _coupled_normal_series(datasets, theta_Y, gamma_SV):
             continue
         for h in ds.h_over_a.values:
             yield float(h), ds.sel(model="dft", transmission="normal", theta_Y=theta_Y,
-                                   gamma_SV=gamma_SV, h_over_a=h).squeeze("substrate_angle")
+                                   gamma_SV=gamma_SV, h_over_a=h).squeeze(("substrate_angle",
+                                                                           "half_width"))
 
 
 def lens_vs_neumann(datasets):

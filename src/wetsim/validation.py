@@ -46,6 +46,7 @@ RANGES = {
     "measure_distance": Range(0.0, math.inf, True, True, "chord arclength for the angles, units of a"),
     "closure_k": Range(0.0, math.inf, True, True, "prefactor k of the closure eq. 4"),
     "time_limit": Range(1.0, math.inf, False, True, "wall time allowed per case, whole s"),
+    "half_width": Range(5.0, 1e6, False, False, "half-width of a drop, units of a"),
 }
 
 

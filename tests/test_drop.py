@@ -1,0 +1,112 @@
+"""A finite drop on a rigid flat solid (docs/theory.md section 4.6): Young's law for the
+apparent angle, Laplace's law, the semi-infinite wedge as R grows, the exact Jacobian,
+the case file, bad input."""
+
+import math
+
+import numpy as np
+import pytest
+
+from wetsim import geometry
+from wetsim.drop import DropProblem
+from wetsim.interface import LiquidInterface, SolidShape
+from wetsim.resolution import PRESETS
+from wetsim.scene import case_from_mapping
+from wetsim.solver import solve_case
+from wetsim.validation import ParameterError
+
+THETA_Y = 0.96
+
+
+@pytest.fixture(scope="module")
+def drops():
+    out = {}
+    for R in (100.0, 1e4):
+        problem = DropProblem(THETA_Y, 1.0, R, PRESETS["default"])
+        out[R] = problem, problem.solve()
+    return out
+
+
+@pytest.mark.parametrize("R", [100.0, 1e4])
+def test_apparent_angle_is_youngs_and_pressure_is_laplaces(drops, R):
+    """Thermodynamics: the cap away from the lines is a circle at Young's angle (a 2-D
+    line's energy does not change with the drop's size), and its pressure is gamma/R_c,
+    both to 1e-3 (issue 14)."""
+    problem, solution = drops[R]
+    assert solution.converged
+    theta_macro, radius = problem.macro(solution)
+    assert abs(theta_macro - THETA_Y) < 1e-3
+    assert abs(solution.laplace_pressure * radius - 1.0) < 1e-3
+
+
+def test_a_large_drop_has_the_wedges_angles_at_the_line(drops):
+    """At R = 1e4 a the drop's first segment and its chord of a are those of the
+    semi-infinite interface on a flat rigid solid at the same resolution, to 1e-3."""
+    problem, solution = drops[1e4]
+    wedge = LiquidInterface(THETA_Y, SolidShape.wedge(math.pi), PRESETS["default"])
+    interface = wedge.solve(wedge.straight(THETA_Y))
+    at_a = math.pi - geometry.chord_angle(interface.lv, interface.lv_direction, 1.0)
+    assert problem.local_angle(solution, 1.0) == pytest.approx(at_a, abs=1e-3)
+    assert problem.micro_angle(solution) == pytest.approx(interface.theta_micro, abs=1e-3)
+
+
+def test_the_apparent_angle_converges_under_refinement():
+    """Halving the spacings shrinks the distance to Young's angle (R = 300 a)."""
+    errors = []
+    for factor in (0.5, 1.0):
+        problem = DropProblem(THETA_Y, 1.0, 300.0, PRESETS["default"].refined(factor))
+        solution = problem.solve()
+        assert solution.converged
+        errors.append(abs(problem.macro(solution)[0] - THETA_Y))
+    assert errors[1] < errors[0]
+
+
+def test_jacobian_is_exact():
+    """Against central differences, DFT and continuum rows, at a perturbed circle."""
+    problem = DropProblem(THETA_Y, 1.0, 60.0, PRESETS["fast"])
+    z = problem.circle_start(0.9) + 1e-3 * np.sin(np.arange(problem.n_unknowns))
+    assert (~problem.dft).any() and problem.dft.any()
+    jacobian = problem.jacobian(z)
+    numeric = np.empty_like(jacobian)
+    for k in range(len(z)):
+        plus, minus = z.copy(), z.copy()
+        plus[k] += 1e-6
+        minus[k] -= 1e-6
+        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / 2e-6
+    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+
+
+def drop_case(**changes):
+    return {"model": "dft", "theta_Y": THETA_Y, "gamma_SV": 1.0,
+            "substrate": {"kind": "rigid"}, "drop": {"half_width": 100}, "resolution": "fast",
+            **changes}
+
+
+def test_case_file_of_a_drop():
+    result = solve_case(case_from_mapping(drop_case()))
+    assert result.converged and result.case.solver == "dft_drop"
+    values = result.values
+    assert abs(values["theta_macro"] - THETA_Y) < 1e-3
+    for name in ("theta_macro", "theta_L", "laplace_pressure"):
+        assert 0 < values[f"{name}_error"] < 1e-3
+    # the circular segment of Young's angle, less the thinner wedge within a few a of
+    # each line (the angle at the line is 0.49 rad): an O(a/R) deficit
+    radius = 100 / math.sin(THETA_Y)
+    segment = radius ** 2 * (THETA_Y - math.sin(THETA_Y) * math.cos(THETA_Y))
+    assert 0 < segment - values["drop_area"] < 0.02 * segment
+    lv_x = result.profiles["lv_x"][1]
+    assert lv_x[0] == 100.0 and abs(lv_x[-1]) < 1e-9           # from the line to the axis
+    assert result.case.coordinates()["half_width"] == 100.0
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"substrate": {"kind": "elastic", "softness": 1.0}}, r"case\.drop: a drop sits on a rigid flat"),
+    ({"substrate": {"kind": "rigid", "theta_S": 2.5}}, r"case\.drop: a drop sits on a rigid flat"),
+    ({"model": "analytic"}, r"case\.drop: a drop needs model dft"),
+    ({"drop": {"half_width": 1.0}}, r"case\.drop\.half_width = 1 is outside the allowed range"),
+    ({"drop": {"radius": 10}}, r"case\.drop: unknown key 'radius'"),
+    ({"drop": {}}, r"case\.drop\.half_width is required"),
+])
+def test_bad_drops_are_refused_naming_the_key(changes, message):
+    with pytest.raises(ParameterError, match=message):
+        case_from_mapping(drop_case(**changes))
