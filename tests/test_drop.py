@@ -28,6 +28,16 @@ def drops():
 
 
 @pytest.mark.parametrize("R", [100.0, 1e4])
+def test_the_drop_pulls_the_solid_with_no_net_force(drops, R):
+    """The liquid is in equilibrium and the vapour pulls on nothing, so the solid feels no
+    net force: the two lines' pull against the Laplace pressure under the drop (D15)."""
+    problem, solution = drops[R]
+    f_x, f_z = problem.solid_force(solution)
+    assert abs(f_z) < 1e-3
+    assert f_x == 0.0          # normal transmission on a flat solid: vertical tractions
+
+
+@pytest.mark.parametrize("R", [100.0, 1e4])
 def test_apparent_angle_is_youngs_and_pressure_is_laplaces(drops, R):
     """Thermodynamics: the cap away from the lines is a circle at Young's angle (a 2-D
     line's energy does not change with the drop's size), and its pressure is gamma/R_c,

@@ -32,6 +32,7 @@ from wetsim.domain import domain_gradient, domain_integral
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface, sampled_angles
 from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
+from wetsim.stress import face_points, stress_coefficients
 
 #: The cap obeys the DFT condition (P1) within this arclength of the line (a), where its
 #: nodes are at most DFT_SPACING times the resolution's spacing at the line apart; the
@@ -215,6 +216,27 @@ class DropProblem:
         return np.concatenate([resampled, [length, dp]])
 
     # -- measurements -----------------------------------------------------
+    def solid_force(self, solution):
+        """``(F_x, F_z)``, gamma: the capillary force on the right half of the solid and on
+        the whole of it (the halves' F_x cancel), ``-int sigma_s n ds`` (D15) with the stress
+        (D13) evaluated by the DFT at Gauss points of panels graded from the line, across
+        the wet surface to the axis and the dry one to the resolution's extent.  The drop
+        is in equilibrium and the vapour pulls on nothing: F_z = 0."""
+        boundaries = self.boundaries(solution.cap)
+        inside, solid = boundaries["inside"], boundaries["solid"]
+        total = np.zeros(2)
+        for wet, direction, extent, side in ((True, -1.0, self.half_width, 1.0),
+                                             (False, 1.0, self.resolution.extent, -1.0)):
+            s = self.resolution.arclengths(extent=extent)
+            nodes = np.column_stack([direction * s, np.zeros_like(s)])
+            points, normals, weights = face_points(nodes, np.array([direction, 0.0]), s)
+            c_L, c_S, c_0 = stress_coefficients(self.theta_Y, self.gamma_SV, wet,
+                                                solution.laplace_pressure)
+            sigma = (c_L * domain_integral(inside, points)
+                     + (c_S - c_L) * domain_integral(solid, points) + c_0)   # I_L = I_W - I_S
+            total += np.sum(-sigma[:, None] * side * normals * weights[:, None], axis=0)
+        return float(total[0]), float(2.0 * total[1])
+
     def area(self, solution):
         """The drop's area (a^2): twice the area under the cap (trapezoids)."""
         x, z = solution.cap.T

@@ -84,7 +84,8 @@ METADATA = {
     "theta_S": ("rad", "solid angle between the wet and the dry solid faces"),
     "theta_SL": ("rad", "inclination of the wet solid face against the undeformed surface"),
     "theta_SV": ("rad", "inclination of the dry solid face against the undeformed surface"),
-    "f_z": ("1", "net vertical capillary force on the solid / gamma (analytic: eq. 7 or 8)"),
+    "f_z": ("1", "net vertical capillary force on the solid / gamma (analytic: eq. 7 or 8; "
+            "a drop: on the whole solid, zero in equilibrium)"),
     "f_x": ("1", "net horizontal capillary force on the solid / gamma (dft)"),
     "theta_micro": ("rad", "microscopic liquid angle at the contact line (first interface segment)"),
     "theta_L_far": ("rad", "liquid lens: liquid angle between the far rays of the "

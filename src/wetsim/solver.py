@@ -439,6 +439,7 @@ def solve_dft_drop(case, deadline=None):
         "theta_SV": 0.0, "theta_micro": problem.micro_angle(drop), "theta_macro": theta_macro,
         "macro_radius": radius, "laplace_pressure": drop.laplace_pressure,
         "apex_height": float(drop.cap[-1, 1]), "drop_area": problem.area(drop),
+        "f_z": problem.solid_force(drop)[1],
         "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
         "theta_L_order": estimates[1][1], "laplace_pressure_error": estimates[2][0],
         "measure_distance": ell, **_resolution_values(resolution, len(drop.cap)),
