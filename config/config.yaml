@@ -93,6 +93,17 @@ studies:
       softness: {logspace: [2, 5, 4]}
       h_over_a: [1000]
       transmission: [normal]
+  # Finite drops (docs/theory.md 4.6): on a rigid flat solid so far.
+  drops_rigid:
+    description: finite 2-D drops on a rigid flat solid against Young's and Laplace's laws (docs/theory.md 4.6)
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    drop:
+      half_width: {logspace: [2, 5, 4]}
+    substrate:
+      kind: rigid
 
   # Hard cases: the corners of the range (gamma_SL > 0 needs gamma_SV > cos theta_Y,
   # so the wetting corner starts at gamma_SV = 1).  Table stress.
@@ -159,3 +170,4 @@ tables:
   fig4_dft_vs_analytic: {studies: [fig4_dft]}
   saturation: {studies: [saturation]}
   lens_vs_neumann: {studies: [lens, lens_soft_end]}
+  drops: {studies: [drops_rigid]}

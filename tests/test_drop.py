@@ -120,3 +120,28 @@ def test_case_file_of_a_drop():
 def test_bad_drops_are_refused_naming_the_key(changes, message):
     with pytest.raises(ParameterError, match=message):
         case_from_mapping(drop_case(**changes))
+
+
+def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
+    """The study's half-widths become the half_width coordinate of its dataset, and the
+    drops table reads every case from it."""
+    from wetsim import captions, io, tables
+    from wetsim.study import expand_study
+
+    cases = expand_study("drops", {"models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.0],
+                                   "resolution": "fast", "substrate": {"kind": "rigid"},
+                                   "drop": {"half_width": [100, 1000]}})
+    paths = []
+    for case_id, case in cases.items():
+        paths.append(tmp_path / f"{case_id}.nc")
+        io.write_case(solve_case(case), paths[-1])
+    io.write_study(paths, "drops", tmp_path / "drops.nc")
+    dataset = io.open_study(tmp_path / "drops.nc")
+    assert list(dataset.half_width.values) == [100.0, 1000.0]
+    columns, rows = tables.drops([dataset])
+    assert [row["half_width"] for row in rows] == [100.0, 1000.0]
+    for row in rows:
+        assert row["converged"] == 1
+        assert abs(row["delta_theta_macro"]) < 1e-3 and abs(row["laplace_law"]) < 1e-3
+        assert abs(row["f_z"]) < 1e-3
+    assert "2 of 2 drops converged" in captions.drops_table((columns, rows), ["drops"])

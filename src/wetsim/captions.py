@@ -555,7 +555,28 @@ def lens_vs_neumann_table(table, studies):
         lens_sentence(table[1])])
 
 
+def drops_table(table, studies):
+    """Caption of :func:`wetsim.tables.drops`."""
+    rows = table[1]
+    parts = [f"R = {_value(r['half_width'])} a: theta_macro - theta_Y = "
+             f"{number(r['delta_theta_macro'])} (estimated error "
+             f"{number(r['theta_macro_error'])}), p R_c - 1 = {number(r['laplace_law'])}, "
+             f"f_z = {number(r['f_z'])}, {number(r['wall_time'])} s" for r in rows
+             if r["converged"]]
+    return _text([
+        f"Finite two-dimensional drops on a rigid flat solid (docs/theory.md section 4.6), "
+        f"from {_studies(studies)}: the apparent angle of the circle fitted to the cap "
+        f"beyond 10 a and 10 % of R from the lines against Young's (``delta_theta_macro``), "
+        f"Laplace's law (``laplace_law`` = p R_c - 1), the net force on the solid (``f_z``, "
+        f"zero in equilibrium), the angles at a and at the line, the cost.",
+        converged_sentence([(f"R = {_value(r['half_width'])}",
+                             "converged" if r["converged"] else "not converged")
+                            for r in rows], "drop"),
+        ("The drops: " + _sentence(parts)) if parts else "No converged drop."])
+
+
 TABLES = {
+    "drops": drops_table,
     "lens_vs_neumann": lens_vs_neumann_table,
     "fig2_dft_vs_eq3": fig2_dft_vs_eq3_table,
     "limits": limits_table,

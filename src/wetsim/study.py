@@ -28,7 +28,7 @@ from wetsim.scene import Case, ParameterError, case_from_mapping, refuse_solid_k
 from wetsim.validation import check_number
 
 STUDY_KEYS = {"description", "models", "theta_Y", "gamma_SV", "substrate", "measure_distance",
-              "resolution", "time_limit"}
+              "resolution", "time_limit", "drop"}
 #: Wall-time limit of one case (s) unless the config or a study sets one.
 DEFAULT_TIME_LIMIT = 1800
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
@@ -77,6 +77,12 @@ def expand_study(name, study, closure_k=None):
     for key in SWEPT_SUBSTRATE_KEYS[kind]:
         if key in substrate:
             axes[key] = grid_values(substrate[key], f"{where}.substrate.{key}")
+    drop = study.get("drop")
+    if drop is not None:                 # a finite drop: its half-widths are swept too
+        if not isinstance(drop, dict) or set(drop) != {"half_width"}:
+            raise ParameterError(f"{where}.drop: expected {{half_width: <list or grid>}}, "
+                                 f"got {drop!r}")
+        axes["half_width"] = grid_values(drop["half_width"], f"{where}.drop.half_width")
     extra = sorted(set(substrate) - {"kind", *SWEPT_SUBSTRATE_KEYS[kind],
                                      *FIXED_SUBSTRATE_KEYS[kind]})
     if extra:
@@ -88,6 +94,8 @@ def expand_study(name, study, closure_k=None):
             "model": point.pop("model"),
             "theta_Y": point.pop("theta_Y"),
             "gamma_SV": point.pop("gamma_SV"),
+            **({"drop": {"half_width": point.pop("half_width")}} if "half_width" in point
+               else {}),
             "substrate": {"kind": kind, **point,
                           **{k: substrate[k] for k in FIXED_SUBSTRATE_KEYS[kind] if k in substrate}},
         }

@@ -337,6 +337,35 @@ def lens_vs_neumann(datasets):
     return LENS_COLUMNS, rows
 
 
+DROP_COLUMNS = ("theta_Y", "gamma_SV", "half_width", "converged", "theta_macro",
+                "delta_theta_macro", "theta_macro_error", "laplace_pressure", "macro_radius",
+                "laplace_law", "laplace_pressure_error", "f_z", "theta_L", "theta_micro",
+                "apex_height", "drop_area", "n_nodes", "wall_time")
+
+
+def drops(datasets):
+    """Finite drops on a rigid flat solid against Young's and Laplace's laws (docs/theory.md
+    section 4.6): ``delta_theta_macro`` = theta_macro - theta_Y, ``laplace_law`` =
+    laplace_pressure * macro_radius - 1, ``f_z`` the net force on the solid (zero)."""
+    rows = []
+    for ds in datasets:
+        if "theta_macro" not in ds:
+            continue
+        for index in np.ndindex(ds.converged.shape):
+            case = ds.isel(dict(zip(ds.converged.dims, index)))
+            if not np.isfinite(float(case.half_width)) or not np.isfinite(
+                    float(case.converged)):
+                continue
+            values = {name: float(case[name]) for name in DROP_COLUMNS
+                      if name in case.data_vars and name != "converged"}
+            rows.append(dict(
+                theta_Y=float(case.theta_Y), gamma_SV=float(case.gamma_SV),
+                half_width=float(case.half_width), converged=int(case.converged), **values,
+                delta_theta_macro=values["theta_macro"] - float(case.theta_Y),
+                laplace_law=values["laplace_pressure"] * values["macro_radius"] - 1.0))
+    return DROP_COLUMNS, rows
+
+
 TABLES = {"stress": case_outcomes, "cases": case_outcomes, "limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3,
           "fig4_dft_vs_analytic": fig4_dft_vs_analytic, "saturation": saturation,
-          "lens_vs_neumann": lens_vs_neumann}
+          "lens_vs_neumann": lens_vs_neumann, "drops": drops}

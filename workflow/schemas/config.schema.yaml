@@ -96,6 +96,13 @@ $defs:
         exclusiveMinimum: 0
         default: 1.0
         description: arclength (units of a) of the chords that define the angles
+      drop:
+        type: object
+        additionalProperties: false
+        required: [half_width]
+        description: "a finite 2-D drop (dft, rigid flat solid; docs/theory.md 4.6)"
+        properties:
+          half_width: {$ref: "#/$defs/number_or_grid", description: "half-width / a, in [5, 1e6]"}
       substrate:
         type: object
         required: [kind]
@@ -229,6 +236,11 @@ properties:
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
       lens_vs_neumann:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
+      drops:
         type: object
         additionalProperties: false
         required: [studies]
