@@ -93,7 +93,7 @@ studies:
       softness: {logspace: [2, 5, 4]}
       h_over_a: [1000]
       transmission: [normal]
-  # Finite drops (docs/theory.md 4.6): on a rigid flat solid so far.
+  # Finite drops (docs/theory.md 4.6): on a rigid flat solid, and on a soft layer.
   drops_rigid:
     description: finite 2-D drops on a rigid flat solid against Young's and Laplace's laws (docs/theory.md 4.6)
     models: [dft]
@@ -104,6 +104,20 @@ studies:
       half_width: {logspace: [2, 5, 4]}
     substrate:
       kind: rigid
+  double_transition:
+    description: "drops on a soft layer: the angle at a leaves Young's law at gamma/(E a) ~ 1, the apparent angle at gamma/(E R) ~ 1 (docs/theory.md 4.6)"
+    models: [dft]
+    theta_Y: [0.96]
+    gamma_SV: [1.0]
+    resolution: default
+    time_limit: 600
+    drop:
+      half_width: [100, 1000, 10000]
+    substrate:
+      kind: elastic
+      softness: {logspace: [-2, 3, 6]}
+      h_over_a: [10000]
+      transmission: [normal]
 
   # Hard cases: the corners of the range (gamma_SL > 0 needs gamma_SV > cos theta_Y,
   # so the wetting corner starts at gamma_SV = 1).  Table stress.
@@ -162,6 +176,7 @@ figures:
   fig2_liquid_vs_solid_angle: {studies: [fig2, fig4_dft]}
   fig4_angles_vs_softness: {studies: [fig4, fig4_dft, fig4_half_space]}
   lens_profiles: {studies: [lens]}
+  double_transition: {studies: [double_transition]}
 
 tables:
   stress: {studies: [stress_wetting, stress_nonwetting]}
@@ -171,3 +186,4 @@ tables:
   saturation: {studies: [saturation]}
   lens_vs_neumann: {studies: [lens, lens_soft_end]}
   drops: {studies: [drops_rigid]}
+  double_transition: {studies: [double_transition]}

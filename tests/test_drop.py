@@ -1,6 +1,7 @@
-"""A finite drop on a rigid flat solid (docs/theory.md section 4.6): Young's law for the
-apparent angle, Laplace's law, the semi-infinite wedge as R grows, the exact Jacobian,
-the case file, bad input."""
+"""A finite drop (docs/theory.md section 4.6). Rigid: Young's law for the apparent angle,
+Laplace's law, no net force, the semi-infinite wedge as R grows, the exact Jacobian, the
+case file, bad input.  Elastic: the exact Jacobian, the rigid limit, no net force, the
+wedge's angles at the line as R grows."""
 
 import math
 
@@ -8,7 +9,9 @@ import numpy as np
 import pytest
 
 from wetsim import geometry
-from wetsim.drop import DropProblem
+from wetsim.continuation import solve_with_continuation
+from wetsim.coupled import CoupledProblem
+from wetsim.drop import DropProblem, ElasticDropProblem
 from wetsim.interface import LiquidInterface, SolidShape
 from wetsim.resolution import PRESETS
 from wetsim.scene import case_from_mapping
@@ -110,8 +113,10 @@ def test_case_file_of_a_drop():
 
 
 @pytest.mark.parametrize("changes, message", [
-    ({"substrate": {"kind": "elastic", "softness": 1.0}}, r"case\.drop: a drop sits on a rigid flat"),
-    ({"substrate": {"kind": "rigid", "theta_S": 2.5}}, r"case\.drop: a drop sits on a rigid flat"),
+    ({"substrate": {"kind": "elastic", "softness": 1.0, "transmission": "vectorial"}},
+     r"case\.drop: a drop on an elastic layer takes normal transmission"),
+    ({"substrate": {"kind": "liquid"}}, r"case\.drop: a drop sits on a flat solid"),
+    ({"substrate": {"kind": "rigid", "theta_S": 2.5}}, r"case\.drop: a drop sits on a flat solid"),
     ({"model": "analytic"}, r"case\.drop: a drop needs model dft"),
     ({"drop": {"half_width": 1.0}}, r"case\.drop\.half_width = 1 is outside the allowed range"),
     ({"drop": {"radius": 10}}, r"case\.drop: unknown key 'radius'"),
@@ -145,3 +150,107 @@ def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
         assert abs(row["delta_theta_macro"]) < 1e-3 and abs(row["laplace_law"]) < 1e-3
         assert abs(row["f_z"]) < 1e-3
     assert "2 of 2 drops converged" in captions.drops_table((columns, rows), ["drops"])
+
+
+def elastic_drop(R, softness, preset="fast", h_over_a=1e4):
+    problem = ElasticDropProblem(THETA_Y, 1.0, R, softness, h_over_a, PRESETS[preset])
+    solution = solve_with_continuation(problem, softness)
+    assert solution.converged
+    return problem, solution
+
+
+def test_elastic_drop_jacobian_is_exact():
+    """Against central differences at a perturbed state: the cap, the folded solid, the
+    pressure on the wet surface."""
+    problem = ElasticDropProblem(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
+    z = problem.rigid_start() + 1e-4 * np.sin(np.arange(problem.n_angles + 2 * problem.n_solid))
+    jacobian = problem.jacobian(z)
+    numeric = np.empty_like(jacobian)
+    for k in range(len(z)):
+        plus, minus = z.copy(), z.copy()
+        plus[k] += 1e-6
+        minus[k] -= 1e-6
+        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / 2e-6
+    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+
+
+def test_a_stiff_layer_gives_the_rigid_drop():
+    """Softness 1e-3: the elastic drop's angles are the rigid drop's (the ridge is 1e-3 a)."""
+    problem, solution = elastic_drop(100.0, 1e-3)
+    rigid = DropProblem(THETA_Y, 1.0, 100.0, PRESETS["fast"])
+    rigid_solution = rigid.solve()
+    cap = problem.cap_solution(solution)
+    assert problem.drop.macro(cap)[0] == pytest.approx(rigid.macro(rigid_solution)[0], abs=1e-4)
+    assert problem.angles_at(solution, 1.0)[0] == pytest.approx(
+        rigid.local_angle(rigid_solution, 1.0), abs=2e-3)
+
+
+@pytest.mark.parametrize("softness", [0.01, 1.0])
+def test_an_elastic_drop_pulls_the_solid_with_no_net_force(softness):
+    """The lines' pull against the Laplace pressure on the whole solid, to 1e-3 gamma."""
+    problem, solution = elastic_drop(1e4, softness)
+    assert abs(problem.solid_force(solution)[1]) < 1e-3
+
+
+def test_a_large_drop_has_the_wedges_angles_at_the_line_at_the_same_softness():
+    """R = 1e4 a at softness 1: the angles on chords of a (liquid and solid) are those of
+    the semi-infinite wedge on the same layer, within 5e-3 (issue 14)."""
+    problem, solution = elastic_drop(1e4, 1.0)
+    drop_L, drop_S = problem.angles_at(solution, 1.0)[:2]
+    wedge = CoupledProblem(THETA_Y, 1.0, 1.0, 1e4, PRESETS["fast"])
+    wedge_solution = solve_with_continuation(wedge, 1.0)
+    f = wedge.fields(wedge.join(wedge_solution.angles, wedge_solution.u))
+    P = f.P
+    lv = geometry.chord_angle(f.lv, None, 1.0)
+    wet = geometry.chord_angle(P[wedge.c::-1], None, 1.0)
+    dry = geometry.chord_angle(P[wedge.c:], None, 1.0)
+    assert drop_S == pytest.approx((dry - wet) % (2 * math.pi), abs=5e-3)
+    assert drop_L == pytest.approx((wet - lv) % (2 * math.pi), abs=5e-3)
+
+
+def test_case_file_of_an_elastic_drop():
+    result = solve_case(case_from_mapping(drop_case(
+        substrate={"kind": "elastic", "softness": 1.0, "h_over_a": 1e4})))
+    assert result.converged and result.case.solver == "dft_drop"
+    values = result.values
+    assert values["ridge_height"] > 0 and values["dimple_depth"] > 0
+    assert values["theta_macro"] < THETA_Y            # the soft solid lowers the cap's angle
+    for name in ("theta_macro", "theta_L", "theta_S", "laplace_pressure"):
+        assert 0 < values[f"{name}_error"] < 1e-3
+    assert {"lv_x", "wet_x", "dry_x", "u_z", "t_z"} <= set(result.profiles)
+
+
+def test_half_way_interpolates_in_log_softness():
+    from wetsim.tables import half_way
+
+    softness = np.array([1.0, 10.0, 100.0])
+    assert half_way(softness, np.array([0.0, 1.0, 3.0]), 2.0) == pytest.approx(10 ** 1.5)
+    assert math.isnan(half_way(softness, np.array([0.0, 1.0, 3.0]), 5.0))
+
+
+def test_the_double_transition_study_draws_and_tabulates(tmp_path):
+    """A small study of elastic drops (R = 100 a, softness 0.01 to 100): the angle at a
+    moves half-way to Neumann's near gamma/(E a) ~ 4, the apparent angle half-way to the
+    lens's near gamma/(E R) ~ 0.5; the figure is drawn."""
+    from wetsim import captions, io, plotting, tables
+    from wetsim.study import expand_study
+
+    cases = expand_study("double_transition", {
+        "models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.0], "resolution": "fast",
+        "drop": {"half_width": [100]},
+        "substrate": {"kind": "elastic", "softness": [0.01, 1.0, 10.0, 100.0],
+                      "h_over_a": [1e4], "transmission": ["normal"]}})
+    paths = []
+    for case_id, case in cases.items():
+        paths.append(tmp_path / f"{case_id}.nc")
+        io.write_case(solve_case(case), paths[-1])
+    io.write_study(paths, "double_transition", tmp_path / "study.nc")
+    dataset = io.open_study(tmp_path / "study.nc")
+    (row,) = tables.double_transition([dataset])[1]
+    assert row["converged"] == 4
+    assert 1.0 < row["micro_half_softness"] < 10.0
+    assert 0.1 < row["macro_half_softness_over_R"] < 1.0
+    png = tmp_path / "double_transition.png"
+    plotting.double_transition([dataset], [], [png])
+    assert png.stat().st_size > 10_000
+    assert "half-way at gamma/(E a)" in captions.double_transition([dataset])

@@ -167,7 +167,7 @@ def package_copy(tmp_path):
 
 
 @pytest.mark.parametrize("module, changed", [
-    ("elastic", {"dft_coupled"}),
+    ("elastic", {"dft_coupled", "dft_drop"}),
     ("interface", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
     ("assembly", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
     ("lens", {"dft_lens"}),

@@ -463,7 +463,37 @@ def lens_profiles(datasets):
     return _text(paragraphs)
 
 
+def transition_sentence(rows):
+    """Where the two transitions sit, per half-width (rows of
+    :func:`wetsim.tables.double_transition`)."""
+    parts = [f"R = {_value(r['half_width'])} a ({r['converged']} of {r['cases']} converged): "
+             f"theta_L at a from {number(r['theta_L_stiffest'])} to "
+             f"{number(r['theta_L_softest'])} (Neumann {number(r['theta_L_limit'])}), half-way "
+             f"at gamma/(E a) = {number(r['micro_half_softness'])}; theta_macro to "
+             f"{number(r['theta_macro_softest'])} (the lens {number(r['theta_macro_limit'])}), "
+             f"half-way at gamma/(E a) = {number(r['macro_half_softness'])}, gamma/(E R) = "
+             f"{number(r['macro_half_softness_over_R'])}; {number(r['mean_wall_time'])} s per "
+             f"case" for r in rows]
+    return ("The transitions (NaN: not reached on the grid): " + _sentence(parts)) if parts \
+        else "No drop series."
+
+
+def double_transition(datasets):
+    """The double transition of a drop's angles."""
+    return _text([
+        "The double transition of a drop's contact angles (Lubbers et al., J. Fluid Mech. "
+        "747, R1, 2014; docs/theory.md section 4.6): for each half-width R, the angle at the "
+        "scale a (theta_L on chords of ``measure_distance``, dashed) and the apparent angle "
+        "of the circle fitted to the cap (theta_macro, solid) against gamma/(E a) (left) "
+        "and gamma/(E R) (right). The first leaves Young's law when gamma/(E a) reaches 1 "
+        "whatever R; the second only when gamma/(E R) does. Hollow symbols: outside linear "
+        "elasticity (largest |du/dx| above 1). " + _from(datasets),
+        converged_sentence(outcomes(datasets)),
+        transition_sentence(tables.double_transition(datasets)[1])])
+
+
 FIGURES = {
+    "double_transition": double_transition,
     "lens_profiles": lens_profiles,
     "fig1_profiles": fig1_profiles,
     "fig1c_saturation": fig1c_saturation,
@@ -575,7 +605,19 @@ def drops_table(table, studies):
         ("The drops: " + _sentence(parts)) if parts else "No converged drop."])
 
 
+def double_transition_table(table, studies):
+    """Caption of :func:`wetsim.tables.double_transition`."""
+    return _text([
+        f"Where the two transitions of a drop's angles sit, from {_studies(studies)}: per "
+        f"half-width R, the softness gamma/(E a) at which the angle at a has moved half-way "
+        f"from its stiffest converged value to Neumann's liquid angle, and the apparent "
+        f"angle half-way from Young's to that of a liquid lens on a level bath "
+        f"(theta_L + theta_S - pi with Neumann's angles), by log-linear interpolation, the "
+        f"latter also as gamma/(E R); the mean cost per case.", transition_sentence(table[1])])
+
+
 TABLES = {
+    "double_transition": double_transition_table,
     "drops": drops_table,
     "lens_vs_neumann": lens_vs_neumann_table,
     "fig2_dft_vs_eq3": fig2_dft_vs_eq3_table,

@@ -91,6 +91,7 @@ class Fields:
     r_L: np.ndarray         # interface residual I_L + beta I_S - 8/3
     sigma: np.ndarray       # surface stress at the solid nodes, gamma/a
     F: np.ndarray           # depth field (vectorial transmission), else None
+    dp: float = 0.0         # Laplace pressure, gamma/a (a drop's; 0 for the wedge)
 
 
 @dataclass
@@ -131,16 +132,9 @@ class CoupledProblem:
             extent = max(resolution.extent, SOLID_EXTENT_IN_H * h_over_a)
         s = resolution.arclengths(resolution.solid_growth_ratio, extent, capped_until=dft_extent,
                                   cap=DFT_MAX_SPACING)
-        self.x = np.concatenate([-s[:0:-1], s])
-        self.c = len(s) - 1                         # index of the contact line, x = 0
-        self.wet = self.x < 0.0
-        gaps = np.diff(self.x)
-        spacing = np.maximum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
-        self.dft = (np.abs(self.x) <= dft_extent) & (spacing <= DFT_MAX_SPACING)
-        self.tension = np.where(self.wet, self.gamma_SL, gamma_SV)
-        self.G = influence_matrix(self.x, h_over_a, 1.0, ref_length=extent)
+        # the contact line is node c, at x = 0
+        self._elastic_surface(np.concatenate([-s[:0:-1], s]), len(s) - 1, h_over_a, extent)
         self.n_angles = self.free.n_unknowns
-        self.n_solid = len(self.x)
         ns, nl = self.n_solid, len(self.free.steps)
         # the DFT part, a declaration (wetsim.assembly): the solid's faces are driven by
         # the displacement, the points are the solid nodes, then the interface's
@@ -151,12 +145,31 @@ class CoupledProblem:
             layout={"origin": self.c, "wet": np.arange(self.c - 1, -1, -1),
                     "dry": np.arange(self.c + 1, ns), "lv": ns + np.arange(nl),
                     "n_points": ns + nl})
-        self.field = np.abs(self.x) <= max(NEAR_FIELD_EXTENT, dft_extent)
-        self.depth = np.abs(self.x) <= max(DEPTH_EXTENT, dft_extent)
+        self.potential_coefficients = {"liquid": self.c_L, "solid": self.c_S}
+        self._fields = None     # (z, Fields) of the last state asked for
+
+    def _elastic_surface(self, x, c, h_over_a, extent):
+        """The solid's material nodes ``x`` (the contact line node ``c`` at x = 0, the
+        liquid at x < 0), where the DFT and the continuum stress act, their tensions, the
+        influence matrix and the coefficients of the stress (docs/theory.md section 5)."""
+        dft_extent = self.resolution.dft_extent
+        self.x, self.c = x, c
+        self.n_solid = len(x)
+        self.wet = x < 0.0
+        gaps = np.diff(x)
+        spacing = np.maximum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
+        self.dft = (np.abs(x) <= dft_extent) & (spacing <= DFT_MAX_SPACING)
+        self.tension = np.where(self.wet, self.gamma_SL, self.gamma_SV)
+        self.G = self.influence(x, h_over_a, extent)
+        self.field = np.abs(x) <= max(NEAR_FIELD_EXTENT, dft_extent)
+        self.depth = np.abs(x) <= max(DEPTH_EXTENT, dft_extent)
         self.laplace = ~self.dft
         self.laplace[[0, -1]] = False
         self.c_L, self.c_S, self.c_0 = self._field_coefficients()
-        self._fields = None     # (z, Fields) of the last state asked for
+
+    def influence(self, x, h_over_a, extent):
+        """The layer's influence matrix at unit softness on the nodes ``x`` (E7)."""
+        return influence_matrix(x, h_over_a, 1.0, ref_length=extent)
 
     # -- geometry --------------------------------------------------------
     def split(self, z):
@@ -206,12 +219,15 @@ class CoupledProblem:
         tangent[-1] = (P[-1] - P[-2]) / (self.x[-1] - self.x[-2])
         return np.column_stack([-tangent[:, 1], tangent[:, 0]])
 
-    def stress(self, P, liquid, solid):
-        """``sigma_s`` at every solid node: DFT near the line, Laplace beyond."""
+    def stress(self, P, boundaries):
+        """``sigma_s`` at every solid node: DFT near the line, Laplace beyond.
+
+        ``boundaries``: the domains of :attr:`potential_coefficients` by name."""
         sigma = np.zeros(self.n_solid)
         points = P[self.field]
-        sigma[self.field] = (self.c_L * domain_integral(liquid, points)
-                             + self.c_S * domain_integral(solid, points) + self.c_0)
+        potentials = [c * domain_integral(boundaries[name], points)
+                      for name, c in self.potential_coefficients.items()]
+        sigma[self.field] = sum(potentials[1:], potentials[0]) + self.c_0
         index = np.flatnonzero(self.laplace)
         sigma[index] += self.tension[index] * geometry.menger_curvature(P[index - 1], P[index],
                                                                P[index + 1])
@@ -223,7 +239,7 @@ class CoupledProblem:
         With vectorial transmission plus ``-d(F t)/dx`` (:mod:`wetsim.transmission`).
         """
         F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
-        return self._traction(P, self.stress(P, liquid, solid), F)
+        return self._traction(P, self.stress(P, {"liquid": liquid, "solid": solid}), F)
 
     def _traction(self, P, sigma, F):
         """:meth:`traction` from the stress ``sigma`` and (vectorial) the depth field ``F``."""
@@ -270,7 +286,7 @@ class CoupledProblem:
             return self._fields[1]
         angles, u, P, lv, liquid, solid = self.state(z)
         r_L = self.system.equations_at({"lv": (lv, None)}, {"liquid": liquid, "solid": solid})
-        sigma = self.stress(P, liquid, solid)
+        sigma = self.stress(P, {"liquid": liquid, "solid": solid})
         F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
         fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F)
         self._fields = (np.array(z, dtype=float), fields)
@@ -287,28 +303,36 @@ class CoupledProblem:
         r_S = f.u.T.ravel() / self.softness - self.G @ t.T.ravel()
         return np.concatenate([f.r_L, r_S])
 
+    def boundaries_of(self, f):
+        """The domains of the state ``f`` by name (:attr:`potential_coefficients`)."""
+        return {"liquid": f.liquid, "solid": f.solid}
+
+    def interface_rows(self, f):
+        """``(d/dx, d/dz, ray)``: the interface equations differentiated with respect to
+        every point, and their ray columns (:meth:`wetsim.assembly.InterfaceSystem.point_rows`)."""
+        coefficients, _ = self.system.equation_coefficients()
+        return self.system.point_rows(self.boundaries_of(f), f.lv,
+                                      self.system.equation_points(), coefficients)
+
     def jacobian(self, z):
         """dR/dz: points (solid nodes, then interface nodes 1..N) first, then the chain rule."""
         f = self.fields(z)
-        angles, P, lv, liquid, solid, sigma = f.angles, f.P, f.lv, f.liquid, f.solid, f.sigma
-        ns, nl = self.n_solid, len(lv) - 1
+        P, liquid, sigma = f.P, f.liquid, f.sigma
+        ns, ni = self.n_solid, len(f.r_L)
         n_points = self.system.n_points
-        boundaries = {"liquid": liquid, "solid": solid}
         field_points = np.flatnonzero(self.field)
 
         # interface equations
-        coefficients, _ = self.system.equation_coefficients()
-        rows_x = np.zeros((nl + 1 + 2 * ns, n_points))
+        rows_x = np.zeros((ni + 2 * ns, n_points))
         rows_z = np.zeros_like(rows_x)
-        rows_x[:nl + 1], rows_z[:nl + 1], ray_lv = self.system.point_rows(
-            boundaries, lv, self.system.equation_points(), coefficients)
+        rows_x[:ni], rows_z[:ni], ray_interface = self.interface_rows(f)
 
         # traction t = -sigma n: DFT part of sigma exact, local parts by differences
         normal = self.normals(P)
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))
         dsig_x[field_points], dsig_z[field_points], ray_sigma = self.system.point_rows(
-            boundaries, P[field_points], field_points, {"liquid": self.c_L, "solid": self.c_S})
+            self.boundaries_of(f), P[field_points], field_points, self.potential_coefficients)
         self._local_stress_derivatives(P, dsig_x, dsig_z)
         dn = self._normal_derivatives(P)
         dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
@@ -323,18 +347,24 @@ class CoupledProblem:
             self._vectorial_derivatives(P, f.F, dt)
             self._depth_derivatives(P, liquid, self.system.vertex_points("liquid")[0], dt)
         dt = dt.reshape(2 * ns, 2, n_points)
-        rows_x[nl + 1:] = -self.G @ dt[:, 0]
-        rows_z[nl + 1:] = -self.G @ dt[:, 1]
+        rows_x[ni:] = -self.G @ dt[:, 0]
+        rows_z[ni:] = -self.G @ dt[:, 1]
 
         # chain rule to the unknowns (the interface hangs on the contact line, node c)
-        jac = np.zeros((nl + 1 + 2 * ns, self.n_angles + 2 * ns))
-        ray = self._ray_column(P, liquid, ray_lv["lv"], ray_sigma["lv"])
-        jac[:, :self.n_angles] = self.system.chain(rows_x, rows_z, angles, {"lv": ray})
+        jac = np.zeros((ni + 2 * ns, self.n_angles + 2 * ns))
+        jac[:, :self.n_angles] = self.interface_columns(f, rows_x, rows_z, ray_interface,
+                                                        ray_sigma)
         if self.horizontal_displacement:
             jac[:, self.n_angles:self.n_angles + ns] = rows_x[:, :ns]
         jac[:, self.n_angles + ns:] = rows_z[:, :ns]
-        jac[nl + 1:, self.n_angles:] += np.eye(2 * ns) / self.softness
+        jac[ni:, self.n_angles:] += np.eye(2 * ns) / self.softness
         return jac
+
+    def interface_columns(self, f, rows_x, rows_z, ray_interface, ray_sigma):
+        """The columns of the interface's unknowns, from the rows differentiated with
+        respect to the points (the contact line's share added to its point, in place)."""
+        ray = self._ray_column(f.P, f.liquid, ray_interface["lv"], ray_sigma["lv"])
+        return self.system.chain(rows_x, rows_z, f.angles, {"lv": ray})
 
     def _ray_column(self, P, liquid, d_lv, d_sigma):
         """dR/d(far-ray angle), exact: the ray turns the liquid's outgoing ray only, which

@@ -14,8 +14,9 @@ solid.  The cap obeys the liquid-vapour condition (D10) with the Laplace pressur
 ``kappa`` the cap's curvature (three nodes; the apex's neighbour is its mirror image):
 ``I_W -> 8/3 - kappa`` on a gently curved boundary far from the line (D14), and
 ``I_S`` stays exact.  The cap's nodes sit at fixed fractions of its arclength ``L``,
-an unknown with ``dp``: with the apex on the axis, ``x_apex = 0`` (P3), the unknowns
-(segment directions, ``L``, ``dp``) and the equations balance.  The geometry is a
+an unknown with ``dp``: with the apex on the axis, ``x_apex = -R`` (P3), the unknowns
+(segment directions, ``L``, ``dp``; the last two scaled to order 1) and the equations
+balance.  The geometry is a
 declaration of :mod:`wetsim.assembly` (the cap driven by this module's unknowns,
 the domains chains with mirror images); Newton starts from the circle at Young's angle.
 """
@@ -28,7 +29,10 @@ import numpy as np
 
 from wetsim import geometry
 from wetsim.assembly import Domain, Fixed, InterfaceSystem, Piece
-from wetsim.domain import domain_gradient, domain_integral
+from wetsim.coupled import (DFT_MAX_SPACING, HALF_SPACE_EXTENT, SOLID_EXTENT_IN_H,
+                            CoupledProblem, Fields)
+from wetsim.elastic import influence_matrix, node_weights
+from wetsim.domain import domain_integral
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface, sampled_angles
 from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
@@ -59,11 +63,25 @@ def circle_fit(points):
     return float(z_c), float(math.sqrt(c + z_c ** 2))
 
 
+def face_force(theta_Y, gamma_SV, dp, inside, solid, wet, dry):
+    """``-int sigma_s n ds`` (D15), gamma, along the solid's ``wet`` and ``dry`` faces
+    (polylines from the line), the stress (D13) by the DFT at Gauss points of their
+    segments, with ``I_L = I_W - I_S`` (``inside``, ``solid``: the domains' boundaries)."""
+    total = np.zeros(2)
+    for nodes, is_wet, side in ((wet, True, 1.0), (dry, False, -1.0)):
+        points, normals, weights = face_points(nodes, np.zeros(2), np.zeros(1))  # no ray
+        c_L, c_S, c_0 = stress_coefficients(theta_Y, gamma_SV, is_wet, dp)
+        sigma = (c_L * domain_integral(inside, points)
+                 + (c_S - c_L) * domain_integral(solid, points) + c_0)
+        total += np.sum(-sigma[:, None] * side * normals * weights[:, None], axis=0)
+    return total
+
+
 @dataclass
 class DropSolution:
     """The cap in equilibrium and the numbers that say how far to trust it."""
 
-    z: np.ndarray                # unknowns: segment directions, cap length, dp
+    z: np.ndarray                # unknowns: segment directions, L / L_0, dp R
     cap: np.ndarray              # nodes from the right line to the apex, a
     laplace_pressure: float      # dp, gamma/a
     residual: float
@@ -104,9 +122,13 @@ class DropProblem:
 
     # -- geometry --------------------------------------------------------
     def split(self, z):
-        """``(segment directions, cap length, dp)``."""
+        """``(segment directions, cap length L, dp)`` from the unknowns, whose last two are
+        dimensionless, ``L / L_0`` (Young's circle's arclength) and ``dp R``."""
         n = len(self.cap.steps)
-        return z[:n], z[n], z[n + 1]
+        return z[:n], z[n] * self.nominal_length, z[n + 1] / self.half_width
+
+    def join(self, angles, length, dp):
+        return np.concatenate([angles, [length / self.nominal_length, dp * self.half_width]])
 
     def nodes(self, z):
         angles, length, _ = self.split(z)
@@ -128,10 +150,8 @@ class DropProblem:
         return -geometry.menger_curvature(extended[j - 1], extended[j], extended[j + 1])
 
     # -- residual and Jacobian -------------------------------------------
-    def residual(self, z):
-        nodes = self.nodes(z)
-        dp = self.split(z)[2]
-        boundaries = self.boundaries(nodes)
+    def cap_rows(self, nodes, dp, boundaries):
+        """(P1)-(P3) at the cap's ``nodes`` for the domains ``boundaries`` (inside, solid)."""
         solid_term = (self.beta - 1.0) * domain_integral(boundaries["solid"], nodes)
         r = np.empty(self.n_unknowns)
         r[:-1] = dp + solid_term
@@ -141,31 +161,53 @@ class DropProblem:
         r[-1] = nodes[-1, 0] + self.half_width         # (P3): the apex on the axis
         return r
 
-    def jacobian(self, z):
-        """Exact for the DFT rows (:meth:`wetsim.assembly.InterfaceSystem.point_rows`),
-        central differences for the curvature, then the chain rule to the unknowns."""
-        angles, length, _ = self.split(z)
-        nodes = self.nodes(z)
-        boundaries = self.boundaries(nodes)
-        n_rows, n_points = self.n_unknowns, self.system.n_points
-        points = np.concatenate([[0], self.system.points["cap"]])   # of the cap's nodes
-        rows_x = np.zeros((n_rows, n_points))
+    def cap_point_rows(self, system, boundaries, nodes, points):
+        """(P1)-(P3) differentiated with respect to every point of ``system``, the cap's
+        nodes being its ``points``: exact for the potentials
+        (:meth:`wetsim.assembly.InterfaceSystem.point_rows`), central differences for the
+        curvature."""
+        rows_x = np.zeros((self.n_unknowns, system.n_points))
         rows_z = np.zeros_like(rows_x)
+        rows = np.arange(len(nodes))
+        rows_x[rows], rows_z[rows], _ = system.point_rows(boundaries, nodes, points,
+                                                          {"solid": self.beta - 1.0})
         dft = np.flatnonzero(self.dft)
-        rows_x[dft], rows_z[dft], _ = self.system.point_rows(
-            boundaries, nodes[dft], points[dft], {"inside": 1.0})
-        gradient = (self.beta - 1.0) * domain_gradient(boundaries["solid"], nodes)
-        rows_x[np.arange(len(nodes)), points] += gradient[:, 0]
-        rows_z[np.arange(len(nodes)), points] += gradient[:, 1]
+        inside_x, inside_z, _ = system.point_rows(boundaries, nodes[dft], points[dft],
+                                                  {"inside": 1.0})
+        rows_x[dft] += inside_x
+        rows_z[dft] += inside_z
         self._curvature_derivatives(nodes, points, rows_x, rows_z)
         rows_x[-1, points[-1]] = 1.0
-        jac = np.zeros((n_rows, self.n_unknowns))
-        cap = points[1:]
-        jac[:, :len(angles)] = self.cap.angle_derivatives(rows_x[:, cap], rows_z[:, cap],
-                                                          angles, length)[0]
-        jac[:, len(angles)] = (rows_x[:, cap] @ (nodes[1:, 0] - self.line[0])
-                               + rows_z[:, cap] @ nodes[1:, 1]) / length
-        jac[:-1, -1] = 1.0
+        return rows_x, rows_z
+
+    def cap_columns(self, z, nodes, rows_x, rows_z, cap_points, origin_point):
+        """d/d(segment directions, L / L_0) of rows differentiated with respect to the
+        points (the cap's nodes 1..n are ``cap_points``); the line's share is added to the
+        origin's point columns in place (the line of an elastic solid moves)."""
+        angles, length, _ = self.split(z)
+        columns = np.zeros((len(rows_x), len(angles) + 1))
+        columns[:, :-1], origin_x, origin_z = self.cap.angle_derivatives(
+            rows_x[:, cap_points], rows_z[:, cap_points], angles, length)
+        columns[:, -1] = (rows_x[:, cap_points] @ (nodes[1:, 0] - nodes[0, 0])
+                          + rows_z[:, cap_points] @ (nodes[1:, 1] - nodes[0, 1])
+                          ) * self.nominal_length / length
+        rows_x[:, origin_point] += origin_x
+        rows_z[:, origin_point] += origin_z
+        return columns
+
+    def residual(self, z):
+        nodes = self.nodes(z)
+        return self.cap_rows(nodes, self.split(z)[2], self.boundaries(nodes))
+
+    def jacobian(self, z):
+        """The cap's rows by :meth:`cap_point_rows`, then the chain rule to the unknowns
+        (the line is fixed)."""
+        nodes = self.nodes(z)
+        points = np.concatenate([[0], self.system.points["cap"]])   # of the cap's nodes
+        rows_x, rows_z = self.cap_point_rows(self.system, self.boundaries(nodes), nodes, points)
+        jac = np.zeros((self.n_unknowns, self.n_unknowns))
+        jac[:, :-1] = self.cap_columns(z, nodes, rows_x, rows_z, points[1:], 0)
+        jac[:-1, -1] = 1.0 / self.half_width
         return jac
 
     def _curvature_derivatives(self, nodes, points, rows_x, rows_z):
@@ -194,7 +236,7 @@ class DropProblem:
         s = self.fractions * radius * theta
         angles = math.pi - theta + 0.5 * (s[1:] + s[:-1]) / radius
         chord = 2.0 * radius * np.sin(0.5 * np.diff(s) / radius)
-        return np.concatenate([angles, [chord.sum()], [1.0 / radius]])
+        return self.join(angles, chord.sum(), 1.0 / radius)
 
     def solve(self, z0=None, deadline=None):
         """Newton from ``z0`` (Young's circle by default); never raises."""
@@ -213,29 +255,21 @@ class DropProblem:
         angles, length, dp = other.split(z)
         resampled = sampled_angles(np.append(angles, math.pi), length * other.cap.steps,
                                    length * self.cap.steps)[:-1]
-        return np.concatenate([resampled, [length, dp]])
+        return self.join(resampled, length, dp)
 
     # -- measurements -----------------------------------------------------
     def solid_force(self, solution):
         """``(F_x, F_z)``, gamma: the capillary force on the right half of the solid and on
-        the whole of it (the halves' F_x cancel), ``-int sigma_s n ds`` (D15) with the stress
-        (D13) evaluated by the DFT at Gauss points of panels graded from the line, across
-        the wet surface to the axis and the dry one to the resolution's extent.  The drop
-        is in equilibrium and the vapour pulls on nothing: F_z = 0."""
+        the whole of it (the halves' F_x cancel), :func:`face_force` on panels graded from
+        the line, across the wet surface to the axis and the dry one to the resolution's
+        extent.  The drop is in equilibrium and the vapour pulls on nothing: F_z = 0."""
         boundaries = self.boundaries(solution.cap)
-        inside, solid = boundaries["inside"], boundaries["solid"]
-        total = np.zeros(2)
-        for wet, direction, extent, side in ((True, -1.0, self.half_width, 1.0),
-                                             (False, 1.0, self.resolution.extent, -1.0)):
-            s = self.resolution.arclengths(extent=extent)
-            nodes = np.column_stack([direction * s, np.zeros_like(s)])
-            points, normals, weights = face_points(nodes, np.array([direction, 0.0]), s)
-            c_L, c_S, c_0 = stress_coefficients(self.theta_Y, self.gamma_SV, wet,
-                                                solution.laplace_pressure)
-            sigma = (c_L * domain_integral(inside, points)
-                     + (c_S - c_L) * domain_integral(solid, points) + c_0)   # I_L = I_W - I_S
-            total += np.sum(-sigma[:, None] * side * normals * weights[:, None], axis=0)
-        return float(total[0]), float(2.0 * total[1])
+        faces = [np.column_stack([direction * s, np.zeros_like(s)])
+                 for direction, s in ((-1.0, self.resolution.arclengths(extent=self.half_width)),
+                                      (1.0, self.resolution.arclengths()))]
+        force = face_force(self.theta_Y, self.gamma_SV, solution.laplace_pressure,
+                           boundaries["inside"], boundaries["solid"], *faces)
+        return float(force[0]), float(2.0 * force[1])
 
     def area(self, solution):
         """The drop's area (a^2): twice the area under the cap (trapezoids)."""
@@ -247,11 +281,13 @@ class DropProblem:
 
     def macro(self, solution):
         """``(theta_macro, R_c)``: the circle fitted to the cap beyond MACRO_DISTANCE and
-        MACRO_FRACTION of the half-width from the line, its angle with the surface z = 0."""
+        MACRO_FRACTION of the half-width from the line, and its angle with the horizontal
+        (the undeformed surface) at the height of the line (on a rigid solid: where it
+        meets the surface; on a soft one the drop may sink below it)."""
         s = self.arclengths(solution)
         far = s >= max(MACRO_DISTANCE, MACRO_FRACTION * self.half_width)
         z_c, radius = circle_fit(solution.cap[far] + np.array([self.half_width, 0.0]))
-        return math.acos(-z_c / radius), radius
+        return math.acos(float(np.clip((solution.cap[0, 1] - z_c) / radius, -1.0, 1.0))), radius
 
     def local_angle(self, solution, ell):
         """The cap's angle with the surface on its chord from the line to arclength ``ell``."""
@@ -261,3 +297,192 @@ class DropProblem:
     def micro_angle(self, solution):
         """The angle of the first cap segment with the surface."""
         return math.pi - self.split(solution.z)[0][0]
+
+
+class ElasticDropProblem(CoupledProblem):
+    """The drop on the elastic layer (docs/theory.md section 4.6): the cap of
+    :class:`DropProblem`, hung from the deformed line, on the elastic solid of
+    :class:`wetsim.coupled.CoupledProblem`, whose nodes run from the axis (node 0) out
+    and whose load is folded about the axis; normal transmission, the surface as
+    heights.  The unknowns are the cap's (:meth:`DropProblem.split`), then the
+    displacement; the residual (P1)-(P3), then ``u / softness - G t`` with the Laplace
+    pressure pushing on the wet surface.  :mod:`wetsim.continuation` follows it in
+    softness from the rigid drop.
+    """
+
+    def __init__(self, theta_Y, gamma_SV, half_width, softness, h_over_a, resolution):
+        self.theta_Y = theta_Y
+        self.transmission = "normal"
+        self.horizontal_displacement = False
+        self.gamma_SV = gamma_SV
+        self.gamma_SL = gamma_SV - math.cos(theta_Y)
+        self.beta = float(liquid_solid_ratio(theta_Y))
+        self.softness = softness
+        self.resolution = resolution
+        self.half_width = half_width
+        self.drop = DropProblem(theta_Y, gamma_SV, half_width, resolution)
+        if math.isinf(h_over_a):
+            extent = HALF_SPACE_EXTENT * max(resolution.extent, half_width)
+        else:
+            extent = max(resolution.extent, SOLID_EXTENT_IN_H * h_over_a, 4.0 * half_width)
+        rule = dict(capped_until=resolution.dft_extent, cap=DFT_MAX_SPACING)
+        wet = resolution.arclengths(resolution.solid_growth_ratio, half_width, **rule)
+        dry = resolution.arclengths(resolution.solid_growth_ratio, extent, **rule)
+        self._elastic_surface(np.concatenate([-wet[::-1], dry[1:]]), len(wet) - 1, h_over_a,
+                              extent)
+        n, ns, c = len(self.drop.cap.steps), self.n_solid, self.c
+        self.n_angles = self.drop.n_unknowns            # the cap's unknowns
+        self.cap_points = ns + np.arange(n)
+        self.system = InterfaceSystem(
+            None, {}, {},
+            (Domain("inside", chain=(Piece("dry", reverse=True), Piece("cap"),
+                                     Piece("cap", reverse=True, mirror=True),
+                                     Piece("dry", mirror=True))),
+             Domain("solid", chain=(Piece("dry", reverse=True), Piece("wet"),
+                                    Piece("wet", reverse=True, mirror=True),
+                                    Piece("dry", mirror=True)))),
+            (), driven={"wet": c, "dry": ns - 1 - c, "cap": n},
+            layout={"origin": c, "wet": np.arange(c - 1, -1, -1), "dry": np.arange(c + 1, ns),
+                    "cap": self.cap_points, "n_points": ns + n}, axis=-half_width)
+        # I_L = I_W - I_S in the stress (D13)
+        self.potential_coefficients = {"inside": self.c_L, "solid": self.c_S - self.c_L}
+        self._fields = None
+
+    def influence(self, x, h_over_a, extent):
+        """The influence matrix of a load symmetric about the axis ``x[0]``: the layer's on
+        the nodes and their mirror images, the images' columns folded onto the nodes
+        (``t_x`` changes sign in the mirror, ``t_z`` does not)."""
+        n = len(x)
+        full = np.concatenate([2.0 * x[0] - x[:0:-1], x])
+        matrix = influence_matrix(full, h_over_a, 1.0, ref_length=extent)
+        rows = np.concatenate([n - 1 + np.arange(n), 2 * n - 1 + n - 1 + np.arange(n)])
+        half = matrix[rows]
+        folded = np.empty((2 * n, 2 * n))
+        for block, sign in ((0, -1.0), (1, 1.0)):           # t_x, t_z columns
+            own = half[:, block * (2 * n - 1) + n - 1 + np.arange(n)].copy()
+            images = half[:, block * (2 * n - 1) + n - 1 - np.arange(1, n)]
+            own[:, 1:] += sign * images
+            folded[:, block * n:(block + 1) * n] = own
+        return folded
+
+    def normals(self, P):
+        """As on the wedge, with the axis's normal vertical (the surface is symmetric)."""
+        normal = super().normals(P)
+        normal[0] = (0.0, 1.0)
+        return normal
+
+    def _normal_derivatives(self, P):
+        """As on the wedge, the axis's normal fixed."""
+        out = {}
+        for offset, ((x_x, x_z), (z_x, z_z)) in super()._normal_derivatives(P).items():
+            parts = [part.copy() for part in (x_x, x_z, z_x, z_z)]
+            for part in parts:
+                part[0] = 0.0
+            out[offset] = ((parts[0], parts[1]), (parts[2], parts[3]))
+        return out
+
+    def _axis_curvature(self, P):
+        """The surface's curvature on the axis, through the mirror image of node 1."""
+        image = P[1:2] * MIRROR + np.array([2.0 * P[0, 0], 0.0])
+        return geometry.menger_curvature(image, P[0:1], P[1:2])[0]
+
+    def stress(self, P, boundaries):
+        """As on the wedge, with the continuum stress on the axis too (symmetric)."""
+        sigma = super().stress(P, boundaries)
+        if not self.dft[0]:
+            sigma[0] += self.tension[0] * self._axis_curvature(P)
+        return sigma
+
+    def _local_stress_derivatives(self, P, dsig_x, dsig_z):
+        """As on the wedge, and the axis's curvature: node 1 moves its mirror image too."""
+        super()._local_stress_derivatives(P, dsig_x, dsig_z)
+        if self.dft[0]:
+            return
+        for node in (0, 1):
+            for coord, target in ((0, dsig_x), (1, dsig_z)):
+                plus, minus = P.copy(), P.copy()
+                plus[node, coord] += LOCAL_STEP
+                minus[node, coord] -= LOCAL_STEP
+                target[0, node] += self.tension[0] * (
+                    self._axis_curvature(plus) - self._axis_curvature(minus)) / (2 * LOCAL_STEP)
+
+    # -- state, residual, Jacobian ------------------------------------------
+    def fields(self, z):
+        if self._fields is not None and np.array_equal(self._fields[0], z):
+            return self._fields[1]
+        cap_z, u = self.split(z)
+        P = self.surface(u)
+        angles, length, dp = self.drop.split(cap_z)
+        cap = self.drop.cap.nodes(P[self.c], angles, length)
+        lines = {"wet": (P[self.c::-1], None), "dry": (P[self.c:], np.array([1.0, 0.0])),
+                 "cap": (cap, None)}
+        boundaries = self.system.boundaries(lines)
+        r_cap = self.drop.cap_rows(cap, dp, boundaries)
+        sigma = self.stress(P, boundaries) + dp * self.wet     # the pressure on the wet side
+        fields = Fields(cap_z, u, P, cap, boundaries["inside"], boundaries["solid"], r_cap,
+                        sigma, None, dp)
+        self._fields = (np.array(z, dtype=float), fields)
+        return fields
+
+    def boundaries_of(self, f):
+        return {"inside": f.liquid, "solid": f.solid}
+
+    def interface_rows(self, f):
+        points = np.concatenate([[self.c], self.cap_points])
+        rows_x, rows_z = self.drop.cap_point_rows(self.system, self.boundaries_of(f), f.lv,
+                                                  points)
+        return rows_x, rows_z, {}
+
+    def interface_columns(self, f, rows_x, rows_z, ray_interface, ray_sigma):
+        columns = np.zeros((len(rows_x), self.n_angles))
+        columns[:, :-1] = self.drop.cap_columns(f.angles, f.lv, rows_x, rows_z,
+                                                self.cap_points, self.c)
+        # dp R: 1/R in (P1)-(P2); on the wet surface sigma += dp, t = -sigma n
+        columns[:self.drop.n_unknowns - 1, -1] = 1.0 / self.half_width
+        dt = -(self.wet / self.half_width)[:, None] * self.normals(f.P)
+        columns[self.drop.n_unknowns:, -1] = -self.G @ dt.T.ravel()
+        return columns
+
+    # -- start, resampling, measurements ------------------------------------
+    def rigid_start(self):
+        """The rigid drop (:class:`DropProblem` at this resolution), u = 0."""
+        return self.join(self.drop.solve().z, np.zeros((self.n_solid, 2)))
+
+    def sampled(self, other, z):
+        cap_z, u = other.split(z)
+        u_here = np.column_stack([np.interp(self.x, other.x, u[:, k]) for k in range(2)])
+        return self.join(self.drop.sampled(other.drop, cap_z), u_here)
+
+    def cap_solution(self, solution):
+        """The cap of a coupled solution as a :class:`DropSolution` (for the measurements
+        of :class:`DropProblem`)."""
+        z = self.join(solution.angles, solution.u)
+        f = self.fields(z)
+        return DropSolution(solution.angles, f.lv, float(f.dp), solution.residual,
+                            solution.iterations, solution.converged, solution.wall_time,
+                            solution.stop)
+
+    def angles_at(self, solution, ell, start=0.0):
+        """``theta_L, theta_S, theta_SL, theta_SV`` on the chords between arclengths
+        ``start`` and ``ell`` of the cap and the two solid faces
+        (:func:`wetsim.geometry.contact_angles`, the cap's chord for the far ray)."""
+        P = self.surface(solution.u)
+        cap = self.fields(self.join(solution.angles, solution.u)).lv
+        lv = geometry.direction(geometry.chord_angle(cap, None, ell, start))
+        return geometry.contact_angles(P[self.c::-1], None, P[self.c:], np.array([1.0, 0.0]),
+                                       lv, ell, start)
+
+    def solid_force(self, solution):
+        """``(F_x, F_z)``, gamma: the capillary force on the right half of the solid and on
+        the whole of it (D15): :func:`face_force` on the deformed segments between the DFT
+        nodes, trapezoids of the nodal tractions beyond them."""
+        z = self.join(solution.angles, solution.u)
+        f = self.fields(z)
+        traction = self.traction_at(z)
+        near = np.flatnonzero(self.dft)
+        first, last = near[0], near[-1]
+        total = face_force(self.theta_Y, self.gamma_SV, f.dp, f.liquid, f.solid,
+                           f.P[first:self.c + 1][::-1], f.P[self.c:last + 1])
+        for part in (slice(0, first + 1), slice(last, self.n_solid)):   # trapezoids outside
+            total += node_weights(self.x[part]) @ traction[part]
+        return float(total[0]), float(2.0 * total[1])

@@ -79,6 +79,8 @@ METADATA = {
     "laplace_pressure_error": ("1", "estimated discretisation error of laplace_pressure / "
                                "(gamma/a) (Richardson from 2 and 4 times the spacing)"),
     "apex_height": ("1", "drop: height of the apex above the undeformed surface / a"),
+    "dimple_depth": ("1", "drop: depth of the solid surface on the axis below the undeformed "
+                     "surface / a"),
     "drop_area": ("1", "drop: area of the liquid / a^2"),
     "theta_L": ("rad", "liquid angle, far-field liquid-vapour direction to the wet solid"),
     "theta_S": ("rad", "solid angle between the wet and the dry solid faces"),

@@ -311,6 +311,45 @@ def lens_profiles(datasets, cases, paths):
     _save(fig, paths)
 
 
+def double_transition(datasets, cases, paths):
+    """The double transition of a drop's angles (docs/theory.md section 4.6; Lubbers et al.
+    2014): the angle at a (``theta_L``, open symbols) and the apparent angle
+    (``theta_macro``, filled) of each half-width R against gamma/(E a) (left) and against
+    gamma/(E R) (right), where the apparent angles of all R fall on one curve."""
+    fig, axes = plt.subplots(1, 2, figsize=(10.4, 4.6), sharey=True, layout="constrained")
+    for index, (selection, series) in enumerate(tables.drop_series(datasets)):
+        R = float(selection["half_width"])
+        color = f"C{index % 10}"
+        softness = series.softness.values
+        outside = _outside_linear_elasticity(series)
+        for ax, x in zip(axes, (softness, softness / R)):
+            _plot_series(ax, x, series.theta_macro.values, series.converged.values,
+                         dict(color=color, ls="-", marker="o"),
+                         rf"$\theta_{{macro}}$, R = {R:g} a", outside)
+            _plot_series(ax, x, series.theta_L.values, series.converged.values,
+                         dict(color=color, ls="--", marker="s"),
+                         rf"$\theta_L$ at a, R = {R:g} a", outside)
+    pairs = sorted({(float(t), float(g)) for ds in datasets
+                    for t, g in itertools.product(ds.theta_Y.values, ds.gamma_SV.values)})
+    for ax, label in zip(axes, (r"$\gamma/(E a)$", r"$\gamma/(E R)$")):
+        ax.set_xscale("log")
+        ax.set_xlabel(label)
+        for theta_Y, gamma_SV in pairs:
+            micro, macro = tables.drop_soft_limits(theta_Y, gamma_SV)
+            for value, text in ((theta_Y, "Young"), (micro, "Neumann's liquid angle"),
+                                (macro, "a lens on a level bath")):
+                ax.axhline(value, color="0.6", lw=0.8, ls=":")
+                ax.annotate(text, (0.01, value), xycoords=("axes fraction", "data"),
+                            xytext=(0, 2), textcoords="offset points", fontsize=6,
+                            color="0.4")
+    axes[0].set_ylabel("angle (rad)")
+    axes[0].set_title("against the softness at the molecular scale a", fontsize=9)
+    axes[1].set_title("against the softness at the drop's scale R", fontsize=9)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=6, ncols=3, loc="outside lower center")
+    _save(fig, paths)
+
+
 def fig1c_saturation(datasets, cases, paths):
     """Paper Fig. 1c: the deformation saturates once gamma/E reaches the layer thickness h.
 
@@ -418,4 +457,5 @@ FIGURES = {
     "fig2_liquid_vs_solid_angle": fig2_liquid_vs_solid_angle,
     "fig4_angles_vs_softness": fig4_angles_vs_softness,
     "lens_profiles": lens_profiles,
+    "double_transition": double_transition,
 }

@@ -38,7 +38,8 @@ SOLVER_ENTRIES = {
     "dft_coupled": ("coupled", "continuation", "elastic", "transmission", "interface",
                     "stress", "geometry", "resolution"),
     "dft_lens": ("lens", "assembly", "interface", "stress", "geometry", "resolution"),
-    "dft_drop": ("drop", "assembly", "interface", "geometry", "resolution"),
+    "dft_drop": ("drop", "assembly", "interface", "geometry", "resolution", "coupled",
+                 "continuation", "elastic"),
 }
 #: Modules of every solve.
 COMMON = ("solver", "io", "status", "provenance", "_jit")

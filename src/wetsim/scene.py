@@ -261,10 +261,15 @@ def check_drop(case, where):
     if case.model != "dft":
         raise ParameterError(f"{where}: a drop needs model dft (the analytic wedge model has "
                              f"no finite size), got model {case.model!r}")
-    if case.substrate.kind != "rigid" or case.substrate_angle != math.pi:
+    if case.substrate.kind == "liquid" or case.substrate_angle != math.pi:
         raise ParameterError(
-            f"{where}: a drop sits on a rigid flat solid (substrate kind rigid, theta_S = pi); "
-            f"the drop on an elastic layer is not built yet")
+            f"{where}: a drop sits on a flat solid, rigid or elastic (substrate kind rigid "
+            f"with theta_S = pi, or elastic), got {case.substrate}")
+    if case.substrate.kind == "elastic" and (case.transmission != "normal"
+                                             or case.substrate.horizontal_displacement):
+        raise ParameterError(
+            f"{where}: a drop on an elastic layer takes normal transmission and heights "
+            f"(substrate.transmission: normal, horizontal_displacement: false) so far")
 
 
 def refuse_solid_keys(mapping, where):

@@ -23,7 +23,7 @@ from wetsim.continuation import solve_near, solve_with_continuation
 from wetsim.coupled import DFT_MAX_SPACING, CoupledProblem, contact_angles
 from wetsim.elastic import node_weights
 from wetsim.interface import LiquidInterface, SolidShape
-from wetsim.drop import DropProblem
+from wetsim.drop import DropProblem, ElasticDropProblem
 from wetsim.lens import LensProblem
 from wetsim.scene import Case
 from wetsim.status import LINEAR_ELASTICITY_LIMIT, STATUSES
@@ -326,9 +326,13 @@ def _coupled(case, resolution, deadline, progress, label, near=None):
     """``(problem, solution)`` of ``case`` at ``resolution``: by continuation from the rigid
     state, or, given ``near = (problem, z)`` (its solution at another resolution), by
     Newton from that state (:func:`wetsim.continuation.solve_near`)."""
-    problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
-                             resolution, transmission=case.transmission,
-                             horizontal_displacement=case.substrate.horizontal_displacement)
+    if case.drop is not None:
+        problem = ElasticDropProblem(case.theta_Y, case.gamma_SV, case.half_width,
+                                     case.softness, case.h_over_a, resolution)
+    else:
+        problem = CoupledProblem(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
+                                 resolution, transmission=case.transmission,
+                                 horizontal_displacement=case.substrate.horizontal_displacement)
     report = None if progress is None else (lambda step: progress(label, step))
     if near is not None:
         return problem, solve_near(problem, case.softness, *near, deadline=deadline,
@@ -456,8 +460,92 @@ def solve_dft_drop(case, deadline=None):
                       profiles=profiles, status=status, reason=reason)
 
 
+def solve_dft_elastic_drop(case, deadline=None, progress=None):
+    """A drop on the elastic layer (wetsim.drop.ElasticDropProblem), by continuation in
+    softness from the rigid drop; the error estimates as for :func:`solve_dft_elastic`."""
+    start = time.perf_counter()
+    problem, solution = _coupled(case, case.resolution, deadline, progress, SOLVES[0])
+    describe = (case.resolution.describe()
+                + f"; a drop, {problem.drop.n_unknowns - 1} cap nodes, {problem.n_solid} solid "
+                  f"nodes")
+
+    def branch_reached(result):
+        return (f"continuation reached softness {result.softness_reached:.4g} of "
+                f"{case.softness:g} in {result.continuation_steps} steps")
+
+    if not solution.converged:
+        status, reason = _status(solution, None, case.resolution, branch_reached)
+        values = {**dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV",
+                                   "theta_macro"), math.nan),
+                  "continuation_steps": solution.continuation_steps,
+                  "continuation_folds": solution.folds,
+                  "softness_reached": solution.softness_reached}
+        return CaseResult(case, values, converged=False, residual=solution.residual,
+                          iterations=solution.iterations, wall_time=time.perf_counter() - start,
+                          resolution=describe, status=status, reason=reason)
+    near = (problem, problem.join(solution.angles, solution.u))
+    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress,
+                                      SOLVES[1], near)
+    coarser_resolution = _coarser(case.resolution)
+    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress,
+                                         SOLVES[2], near)
+                                if coarser_resolution else (None, None))
+    ell = case.measure_distance
+
+    def measured(problem, result):
+        """theta_macro, theta_L, theta_S at ell, dp (NaN where the solve failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 4
+        cap = problem.cap_solution(result)
+        return (problem.drop.macro(cap)[0], *problem.angles_at(result, ell)[:2],
+                cap.laplace_pressure)
+
+    cap = problem.cap_solution(solution)
+    theta_macro, radius = problem.drop.macro(cap)
+    P = problem.surface(solution.u)
+    estimates = [_richardson_error(*triple) for triple in zip(
+        measured(problem, solution), measured(coarse_problem, coarse),
+        measured(coarser_problem, coarser))]
+    gradient = problem.displacement_gradient(solution.u)
+    values = {
+        **dict(zip(("theta_L", "theta_S", "theta_SL", "theta_SV"),
+                   problem.angles_at(solution, ell))),
+        "theta_micro": (geometry.angle_of(P[problem.c - 1] - P[problem.c])
+                        - solution.angles[0]) % (2 * math.pi),
+        "theta_macro": theta_macro, "macro_radius": radius,
+        "laplace_pressure": cap.laplace_pressure,
+        "apex_height": float(cap.cap[-1, 1]), "ridge_height": float(P[problem.c, 1]),
+        "dimple_depth": float(-P[0, 1]), "f_z": problem.solid_force(solution)[1],
+        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
+        "theta_L_order": estimates[1][1], "theta_S_error": estimates[2][0],
+        "laplace_pressure_error": estimates[3][0], "max_displacement_gradient": gradient,
+        "measure_distance": ell, "continuation_steps": solution.continuation_steps,
+        "continuation_folds": solution.folds, "softness_reached": solution.softness_reached,
+        **_resolution_values(case.resolution, len(cap.cap)),
+    }
+    shift = np.array([case.half_width, 0.0])       # drop-centred: the axis at x = 0
+    traction = problem.traction_at(near[1])
+    profiles = {
+        **_interface_profiles(cap.cap + shift, P[problem.c::-1] + shift, P[problem.c:] + shift),
+        "x_solid": ("solid", problem.x + case.half_width), "u_x": ("solid", solution.u[:, 0]),
+        "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
+        "t_z": ("solid", traction[:, 1]),
+    }
+    status, reason = _status(solution, coarse, case.resolution, branch_reached)
+    warning = ""
+    if gradient > LINEAR_ELASTICITY_LIMIT:
+        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+    return CaseResult(case, values, converged=status == "converged",
+                      residual=solution.residual, iterations=solution.iterations,
+                      wall_time=time.perf_counter() - start, resolution=describe,
+                      profiles=profiles, status=status, reason=reason, warning=warning)
+
+
 def solve_dft(case, deadline=None, progress=None):
     """Sharp-kink DFT model on a rigid wedge, on the elastic layer, on a liquid, or a drop."""
+    if case.drop is not None and case.substrate.kind == "elastic" and case.softness > 0:
+        return solve_dft_elastic_drop(case, deadline, progress)
     if case.drop is not None:
         return solve_dft_drop(case, deadline)
     if case.substrate.kind == "liquid":

@@ -366,6 +366,79 @@ def drops(datasets):
     return DROP_COLUMNS, rows
 
 
+TRANSITION_COLUMNS = ("theta_Y", "gamma_SV", "h_over_a", "half_width", "cases",
+                      "converged", "theta_L_stiffest", "theta_L_softest", "theta_L_limit",
+                      "micro_half_softness", "theta_macro_softest", "theta_macro_limit",
+                      "macro_half_softness", "macro_half_softness_over_R", "mean_wall_time")
+
+
+def drop_series(datasets):
+    """``(selection, series)``: every softness series of elastic drops (one R, one layer)."""
+    for ds in datasets:
+        if "theta_macro" not in ds or bool((ds.softness == 0).all()):
+            continue
+        for values in itertools.product(ds.theta_Y.values, ds.gamma_SV.values,
+                                        ds.h_over_a.values, ds.half_width.values):
+            selection = dict(zip(("theta_Y", "gamma_SV", "h_over_a", "half_width"), values))
+            series = ds.sel(model="dft", transmission="normal", **selection).squeeze(
+                "substrate_angle")
+            if np.isfinite(series.converged.values).any():
+                yield selection, series
+
+
+def half_way(softness, angle, target):
+    """The softness where ``angle`` crosses ``target`` (log-linear interpolation between the
+    two cases that bracket it); NaN if no two do."""
+    for k in range(len(angle) - 1):
+        a, b = angle[k] - target, angle[k + 1] - target
+        if a == 0.0:
+            return float(softness[k])
+        if a * b < 0.0:
+            weight = a / (a - b)
+            return float(10 ** ((1 - weight) * math.log10(softness[k])
+                                + weight * math.log10(softness[k + 1])))
+    return math.nan
+
+
+def drop_soft_limits(theta_Y, gamma_SV):
+    """``(theta_L, theta_macro)`` of a drop on an infinitely soft solid: Neumann's liquid
+    angle at the line (W11), and the angle of the cap with the far, level substrate of a
+    liquid lens, ``theta_L + theta_S - pi`` with Neumann's angles (section 4.5)."""
+    theta_L, theta_S = wedge.neumann_angles(theta_Y, gamma_SV)
+    return theta_L, theta_L + theta_S - math.pi
+
+
+def double_transition(datasets):
+    """Where each angle of the drops moves (docs/theory.md section 4.6): per half-width R, the
+    softness at which the angle at a (``theta_L``, the microscopic one) has moved half-way
+    from its stiffest converged value to Neumann's, and the apparent angle
+    (``theta_macro``) half-way from Young's to the lens's (:func:`drop_soft_limits`); the
+    latter also in units of R (gamma/(E R))."""
+    rows = []
+    for selection, series in drop_series(datasets):
+        ok = (series.converged.values == 1) & np.isfinite(series.theta_macro.values)
+        softness = series.softness.values[ok]
+        micro, macro = series.theta_L.values[ok], series.theta_macro.values[ok]
+        theta_Y, R = float(selection["theta_Y"]), float(selection["half_width"])
+        micro_limit, macro_limit = drop_soft_limits(theta_Y, float(selection["gamma_SV"]))
+        first = lambda values: float(values[0]) if len(values) else math.nan   # noqa: E731
+        last = lambda values: float(values[-1]) if len(values) else math.nan    # noqa: E731
+        micro_half = (half_way(softness, micro, 0.5 * (micro[0] + micro_limit))
+                      if len(micro) else math.nan)
+        macro_half = half_way(softness, macro, 0.5 * (theta_Y + macro_limit))
+        rows.append(dict(
+            theta_Y=theta_Y, gamma_SV=float(selection["gamma_SV"]),
+            h_over_a=float(selection["h_over_a"]), half_width=R,
+            cases=len(series.softness), converged=int(ok.sum()),
+            theta_L_stiffest=first(micro), theta_L_softest=last(micro),
+            theta_L_limit=micro_limit, micro_half_softness=micro_half,
+            theta_macro_softest=last(macro), theta_macro_limit=macro_limit,
+            macro_half_softness=macro_half, macro_half_softness_over_R=macro_half / R,
+            mean_wall_time=float(np.nanmean(series.wall_time.values))))
+    return TRANSITION_COLUMNS, rows
+
+
 TABLES = {"stress": case_outcomes, "cases": case_outcomes, "limits": limits, "fig2_dft_vs_eq3": fig2_dft_vs_eq3,
           "fig4_dft_vs_analytic": fig4_dft_vs_analytic, "saturation": saturation,
-          "lens_vs_neumann": lens_vs_neumann, "drops": drops}
+          "lens_vs_neumann": lens_vs_neumann, "drops": drops,
+          "double_transition": double_transition}

@@ -206,6 +206,11 @@ properties:
         additionalProperties: false
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
+      double_transition:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
   tables:
     type: object
     additionalProperties: false
@@ -241,6 +246,11 @@ properties:
         required: [studies]
         properties: {studies: {$ref: "#/$defs/study_list"}}
       drops:
+        type: object
+        additionalProperties: false
+        required: [studies]
+        properties: {studies: {$ref: "#/$defs/study_list"}}
+      double_transition:
         type: object
         additionalProperties: false
         required: [studies]
