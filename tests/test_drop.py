@@ -74,19 +74,24 @@ def test_the_apparent_angle_converges_under_refinement():
     assert errors[1] < errors[0]
 
 
+def assert_jacobian_is_exact(problem, z, step=1e-6):
+    """The problem's Jacobian at ``z`` against central differences of its residual."""
+    jacobian = problem.jacobian(z)
+    numeric = np.empty_like(jacobian)
+    for k in range(len(z)):
+        plus, minus = z.copy(), z.copy()
+        plus[k] += step
+        minus[k] -= step
+        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / (2 * step)
+    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+
+
 def test_jacobian_is_exact():
     """Against central differences, DFT and continuum rows, at a perturbed circle."""
     problem = DropProblem(THETA_Y, 1.0, 60.0, PRESETS["fast"])
     z = problem.circle_start(0.9) + 1e-3 * np.sin(np.arange(problem.n_unknowns))
     assert (~problem.dft).any() and problem.dft.any()
-    jacobian = problem.jacobian(z)
-    numeric = np.empty_like(jacobian)
-    for k in range(len(z)):
-        plus, minus = z.copy(), z.copy()
-        plus[k] += 1e-6
-        minus[k] -= 1e-6
-        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / 2e-6
-    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+    assert_jacobian_is_exact(problem, z)
 
 
 def drop_case(**changes):
@@ -164,14 +169,7 @@ def test_elastic_drop_jacobian_is_exact():
     pressure on the wet surface."""
     problem = ElasticDropProblem(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
     z = problem.rigid_start() + 1e-4 * np.sin(np.arange(problem.n_angles + 2 * problem.n_solid))
-    jacobian = problem.jacobian(z)
-    numeric = np.empty_like(jacobian)
-    for k in range(len(z)):
-        plus, minus = z.copy(), z.copy()
-        plus[k] += 1e-6
-        minus[k] -= 1e-6
-        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / 2e-6
-    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+    assert_jacobian_is_exact(problem, z)
 
 
 def test_a_stiff_layer_gives_the_rigid_drop():

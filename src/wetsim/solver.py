@@ -234,18 +234,21 @@ def solve_dft_rigid(case, deadline=None):
 
 
 def solve_dft_elastic(case, deadline=None, progress=None):
-    """Sharp-kink DFT coupled to the elastic layer (wetsim.coupled), continuation in softness.
+    """Sharp-kink DFT coupled to the elastic layer (wetsim.coupled), continuation in softness;
+    a drop's (wetsim.drop.ElasticDropProblem) as well.
 
-    The error estimates of theta_L, theta_S and the ridge height compare
-    with solves at 2 and 4 times the spacing (skipped when the first one
-    failed), each by Newton from the solution sampled on its nodes
-    (:func:`wetsim.continuation.solve_near`).  ``progress(label, step)``, if given, hears of every step of
-    each continuation (:class:`wetsim.continuation.ContinuationStep`), with
+    The error estimates compare with solves at 2 and 4 times the spacing
+    (skipped when the first one failed), each by Newton from the solution
+    sampled on its nodes (:func:`wetsim.continuation.solve_near`).
+    ``progress(label, step)``, if given, hears of every step of each
+    continuation (:class:`wetsim.continuation.ContinuationStep`), with
     ``label`` one of :data:`SOLVES`.
     """
     start = time.perf_counter()
     problem, solution = _coupled(case, case.resolution, deadline, progress, SOLVES[0])
-    describe = case.resolution.describe() + f"; {problem.n_solid} solid nodes"
+    describe = case.resolution.describe() + (
+        f"; a drop, {problem.drop.n_unknowns - 1} cap nodes" if case.drop is not None else ""
+    ) + f"; {problem.n_solid} solid nodes"
 
     def branch_reached(result):
         return (f"continuation reached softness {result.softness_reached:.4g} of "
@@ -261,12 +264,37 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
     near = (problem, problem.join(solution.angles, solution.u))
-    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress,
-                                      SOLVES[1], near)
+    coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress, SOLVES[1], near)
     coarser_resolution = _coarser(case.resolution)
-    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2],
-                                         near)
-                                if coarser_resolution else (None, None))
+    coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2], near)
+               if coarser_resolution else (None, None))
+    measure = _elastic_drop_values if case.drop is not None else _elastic_wedge_values
+    values, profiles = measure(case, problem, solution, coarse, coarser)
+    gradient = problem.displacement_gradient(solution.u)
+    values.update(max_displacement_gradient=gradient,
+                  continuation_steps=solution.continuation_steps,
+                  continuation_folds=solution.folds, softness_reached=solution.softness_reached,
+                  **_resolution_values(case.resolution, len(problem.fields(near[1]).lv)))
+    traction = problem.traction_at(near[1])
+    profiles.update(x_solid=("solid", problem.x + case.half_width if case.drop is not None
+                             else problem.x),
+                    u_x=("solid", solution.u[:, 0]), u_z=("solid", solution.u[:, 1]),
+                    t_x=("solid", traction[:, 0]), t_z=("solid", traction[:, 1]))
+    status, reason = _status(solution, coarse[1], case.resolution, branch_reached)
+    warning = ""
+    if gradient > LINEAR_ELASTICITY_LIMIT:
+        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+    return CaseResult(case, values, converged=status == "converged",
+                      residual=solution.residual, iterations=solution.iterations,
+                      wall_time=time.perf_counter() - start, resolution=describe,
+                      profiles=profiles, status=status, reason=reason, warning=warning)
+
+
+def _elastic_wedge_values(case, problem, solution, coarse, coarser):
+    """The values and interface profiles of a coupled wedge: the angles at
+    ``measure_distance`` and at the corner scale, the forces, the ridge, their errors from
+    the ``(problem, solution)`` pairs ``coarse`` and ``coarser``."""
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
     corner = contact_angles(problem, solution, CORNER_DISTANCE, CORNER_DISTANCE / 2)
@@ -274,17 +302,15 @@ def solve_dft_elastic(case, deadline=None, progress=None):
     state = problem.fields(z)              # kept from Newton's last residual at z
     P, lv = state.P, state.lv
     solid = problem.solid_shape(P)
-    traction = problem.traction_at(z)
-    f_x, f_z = node_weights(problem.x) @ traction
+    f_x, f_z = node_weights(problem.x) @ problem.traction_at(z)
     values = {
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
         "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
         "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
-        "measure_distance": ell, "continuation_steps": solution.continuation_steps,
-        "continuation_folds": solution.folds, "softness_reached": solution.softness_reached,
-        **dict(zip(CORNER_ANGLES, corner)), "corner_distance": CORNER_DISTANCE,
-        **_resolution_values(case.resolution, len(lv)),
+        "measure_distance": ell, **dict(zip(CORNER_ANGLES, corner)),
+        "corner_distance": CORNER_DISTANCE,
     }
+
     def measured(problem, result):
         """theta_L, theta_S, the ridge height and the two angles at the corner scale of a
         solve (NaN where it failed)."""
@@ -296,30 +322,51 @@ def solve_dft_elastic(case, deadline=None, progress=None):
 
     estimates = [_richardson_error(*triple) for triple in zip(
         (theta_L, theta_S, values["ridge_height"], *corner[:2]),
-        measured(coarse_problem, coarse), measured(coarser_problem, coarser))]
+        measured(*coarse), measured(*coarser))]
     values.update(theta_L_error=estimates[0][0], theta_L_order=estimates[0][1],
                   theta_S_error=estimates[1][0], ridge_height_error=estimates[2][0],
                   theta_L_at_corner_error=estimates[3][0],
                   theta_S_at_corner_error=estimates[4][0])
-    gradient = problem.displacement_gradient(solution.u)
-    values["max_displacement_gradient"] = gradient
     if math.isfinite(case.h_over_a):
         values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
-    profiles = {
-        **_interface_profiles(lv, solid.wet, solid.dry),
-        "x_solid": ("solid", problem.x), "u_x": ("solid", solution.u[:, 0]),
-        "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
-        "t_z": ("solid", traction[:, 1]),
+    return values, _interface_profiles(lv, solid.wet, solid.dry)
+
+
+def _elastic_drop_values(case, problem, solution, coarse, coarser):
+    """The values and interface profiles (drop-centred) of a drop on the layer: the angles
+    at ``measure_distance``, the apparent angle, the Laplace pressure, the ridge and the
+    dimple, the net force, their errors from ``coarse`` and ``coarser``."""
+    ell = case.measure_distance
+
+    def measured(problem, result):
+        """theta_macro, theta_L, theta_S at ell, dp (NaN where the solve failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 4
+        cap = problem.cap_solution(result)
+        return (problem.drop.macro(cap)[0], *problem.angles_at(result, ell)[:2],
+                cap.laplace_pressure)
+
+    cap = problem.cap_solution(solution)
+    theta_macro, radius = problem.drop.macro(cap)
+    P = problem.surface(solution.u)
+    estimates = [_richardson_error(*triple) for triple in zip(
+        measured(problem, solution), measured(*coarse), measured(*coarser))]
+    values = {
+        **dict(zip(("theta_L", "theta_S", "theta_SL", "theta_SV"),
+                   problem.angles_at(solution, ell))),
+        "theta_micro": (geometry.angle_of(P[problem.c - 1] - P[problem.c])
+                        - solution.angles[0]) % (2 * math.pi),
+        "theta_macro": theta_macro, "macro_radius": radius,
+        "laplace_pressure": cap.laplace_pressure,
+        "apex_height": float(cap.cap[-1, 1]), "ridge_height": float(P[problem.c, 1]),
+        "dimple_depth": float(-P[0, 1]), "f_z": problem.solid_force(solution)[1],
+        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
+        "theta_L_order": estimates[1][1], "theta_S_error": estimates[2][0],
+        "laplace_pressure_error": estimates[3][0], "measure_distance": ell,
     }
-    status, reason = _status(solution, coarse, case.resolution, branch_reached)
-    warning = ""
-    if gradient > LINEAR_ELASTICITY_LIMIT:
-        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
-                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
-    return CaseResult(case, values, converged=status == "converged",
-                      residual=solution.residual, iterations=solution.iterations,
-                      wall_time=time.perf_counter() - start, resolution=describe,
-                      profiles=profiles, status=status, reason=reason, warning=warning)
+    shift = np.array([case.half_width, 0.0])       # drop-centred: the axis at x = 0
+    return values, _interface_profiles(cap.cap + shift, P[problem.c::-1] + shift,
+                                       P[problem.c:] + shift)
 
 
 def _coupled(case, resolution, deadline, progress, label, near=None):
@@ -460,98 +507,13 @@ def solve_dft_drop(case, deadline=None):
                       profiles=profiles, status=status, reason=reason)
 
 
-def solve_dft_elastic_drop(case, deadline=None, progress=None):
-    """A drop on the elastic layer (wetsim.drop.ElasticDropProblem), by continuation in
-    softness from the rigid drop; the error estimates as for :func:`solve_dft_elastic`."""
-    start = time.perf_counter()
-    problem, solution = _coupled(case, case.resolution, deadline, progress, SOLVES[0])
-    describe = (case.resolution.describe()
-                + f"; a drop, {problem.drop.n_unknowns - 1} cap nodes, {problem.n_solid} solid "
-                  f"nodes")
-
-    def branch_reached(result):
-        return (f"continuation reached softness {result.softness_reached:.4g} of "
-                f"{case.softness:g} in {result.continuation_steps} steps")
-
-    if not solution.converged:
-        status, reason = _status(solution, None, case.resolution, branch_reached)
-        values = {**dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV",
-                                   "theta_macro"), math.nan),
-                  "continuation_steps": solution.continuation_steps,
-                  "continuation_folds": solution.folds,
-                  "softness_reached": solution.softness_reached}
-        return CaseResult(case, values, converged=False, residual=solution.residual,
-                          iterations=solution.iterations, wall_time=time.perf_counter() - start,
-                          resolution=describe, status=status, reason=reason)
-    near = (problem, problem.join(solution.angles, solution.u))
-    coarse_problem, coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress,
-                                      SOLVES[1], near)
-    coarser_resolution = _coarser(case.resolution)
-    coarser_problem, coarser = (_coupled(case, coarser_resolution, deadline, progress,
-                                         SOLVES[2], near)
-                                if coarser_resolution else (None, None))
-    ell = case.measure_distance
-
-    def measured(problem, result):
-        """theta_macro, theta_L, theta_S at ell, dp (NaN where the solve failed)."""
-        if not (result and result.converged):
-            return (math.nan,) * 4
-        cap = problem.cap_solution(result)
-        return (problem.drop.macro(cap)[0], *problem.angles_at(result, ell)[:2],
-                cap.laplace_pressure)
-
-    cap = problem.cap_solution(solution)
-    theta_macro, radius = problem.drop.macro(cap)
-    P = problem.surface(solution.u)
-    estimates = [_richardson_error(*triple) for triple in zip(
-        measured(problem, solution), measured(coarse_problem, coarse),
-        measured(coarser_problem, coarser))]
-    gradient = problem.displacement_gradient(solution.u)
-    values = {
-        **dict(zip(("theta_L", "theta_S", "theta_SL", "theta_SV"),
-                   problem.angles_at(solution, ell))),
-        "theta_micro": (geometry.angle_of(P[problem.c - 1] - P[problem.c])
-                        - solution.angles[0]) % (2 * math.pi),
-        "theta_macro": theta_macro, "macro_radius": radius,
-        "laplace_pressure": cap.laplace_pressure,
-        "apex_height": float(cap.cap[-1, 1]), "ridge_height": float(P[problem.c, 1]),
-        "dimple_depth": float(-P[0, 1]), "f_z": problem.solid_force(solution)[1],
-        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
-        "theta_L_order": estimates[1][1], "theta_S_error": estimates[2][0],
-        "laplace_pressure_error": estimates[3][0], "max_displacement_gradient": gradient,
-        "measure_distance": ell, "continuation_steps": solution.continuation_steps,
-        "continuation_folds": solution.folds, "softness_reached": solution.softness_reached,
-        **_resolution_values(case.resolution, len(cap.cap)),
-    }
-    shift = np.array([case.half_width, 0.0])       # drop-centred: the axis at x = 0
-    traction = problem.traction_at(near[1])
-    profiles = {
-        **_interface_profiles(cap.cap + shift, P[problem.c::-1] + shift, P[problem.c:] + shift),
-        "x_solid": ("solid", problem.x + case.half_width), "u_x": ("solid", solution.u[:, 0]),
-        "u_z": ("solid", solution.u[:, 1]), "t_x": ("solid", traction[:, 0]),
-        "t_z": ("solid", traction[:, 1]),
-    }
-    status, reason = _status(solution, coarse, case.resolution, branch_reached)
-    warning = ""
-    if gradient > LINEAR_ELASTICITY_LIMIT:
-        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
-                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
-    return CaseResult(case, values, converged=status == "converged",
-                      residual=solution.residual, iterations=solution.iterations,
-                      wall_time=time.perf_counter() - start, resolution=describe,
-                      profiles=profiles, status=status, reason=reason, warning=warning)
-
-
 def solve_dft(case, deadline=None, progress=None):
-    """Sharp-kink DFT model on a rigid wedge, on the elastic layer, on a liquid, or a drop."""
-    if case.drop is not None and case.substrate.kind == "elastic" and case.softness > 0:
-        return solve_dft_elastic_drop(case, deadline, progress)
-    if case.drop is not None:
-        return solve_dft_drop(case, deadline)
+    """Sharp-kink DFT model on a rigid solid, on the elastic layer or on a liquid; a wedge,
+    or a drop."""
     if case.substrate.kind == "liquid":
         return solve_dft_lens(case, deadline)
     if case.substrate.kind == "rigid" or case.softness == 0.0:
-        return solve_dft_rigid(case, deadline)
+        return (solve_dft_rigid if case.drop is None else solve_dft_drop)(case, deadline)
     return solve_dft_elastic(case, deadline, progress)
 
 
