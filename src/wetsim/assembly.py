@@ -14,7 +14,7 @@ residual, its exact Jacobian and Newton's method:
   or by a chain of pieces, polylines and mirror images of them (:class:`Piece`);
 * **equations** (:class:`Equation`): on the nodes of a free interface, a sum
   of the domains' potentials (D3) with constant coefficients plus a constant,
-  the form of every sharp-kink DFT condition (docs/theory.md (D10), (D13), (L1)-(L3));
+  the form of every sharp-kink DFT condition (docs/theory.md (D10), (D13), (L1), (L2));
 * a **gauge**: far rays whose directions are held fixed (a rotation that no
   equation sees).
 
@@ -23,10 +23,11 @@ every point (:meth:`InterfaceSystem.point_rows`, also for sums of potentials
 at other targets, such as the surface stress at the solid's nodes), the chain
 rule of (D12) to the angles (:meth:`InterfaceSystem.chain`) and the ray columns
 (D9a), a ray turning about its last node.  The points are numbered by a
-layout, the caller's if it has unknowns of its own.  Three declarations: the
+layout, the caller's if it has unknowns of its own.  The declarations: the
 rigid-solid interface (:class:`wetsim.interface.LiquidInterface`), the liquid
-lens (:mod:`wetsim.lens`) and the DFT part of the coupled elastic solver
-(:mod:`wetsim.coupled`), which chains the solid's points to the displacement.
+lens (:mod:`wetsim.lens`), the DFT part of the coupled elastic solver
+(:mod:`wetsim.coupled`), which chains the solid's points to the displacement, and
+the finite drop (:mod:`wetsim.drop`), whose cap is driven by its own unknowns.
 """
 
 from dataclasses import dataclass
@@ -53,8 +54,8 @@ class Fixed:
 @dataclass(frozen=True)
 class Piece:
     """A polyline in a domain's boundary: walked from the line out (or ``reverse``: from
-    its far end in), as it is or as its mirror image ``x -> -x`` (a symmetric drop's far
-    half)."""
+    its far end in), as it is or as its mirror image about the system's axis,
+    ``x -> 2 axis - x`` (a symmetric drop's far half)."""
 
     line: str
     reverse: bool = False
@@ -120,11 +121,16 @@ def incoming_ray_turn_derivative(boundary, targets):
 class InterfaceSystem:
     """The residual, exact Jacobian and Newton solve of a declared geometry.
 
-    ``origin``: the contact line (2,); ``free``: ``{name: FreeInterface}`` in the
-    order of the unknowns; ``fixed``: ``{name: Fixed}``; ``domains``, ``equations``:
-    sequences of :class:`Domain`, :class:`Equation`; ``gauge``: ``{name: angle}``
-    of free interfaces whose far ray is held at ``angle``.  The unknowns ``z`` are,
-    interface by interface, the segment directions and then the ray's (unless held).
+    ``origin``: the contact line (2,), or None when the caller gives it with each state;
+    ``free``: ``{name: FreeInterface}`` in the order of the unknowns; ``fixed``:
+    ``{name: Fixed}``; ``domains``, ``equations``: sequences of :class:`Domain`,
+    :class:`Equation`; ``gauge``: ``{name: angle}`` of free interfaces whose far ray is
+    held at ``angle``; ``driven``: ``{name: nodes beyond the line}`` of polylines whose
+    nodes the caller gives (:meth:`polylines`); ``layout``: the point numbering
+    (``{"origin": index, name: indices of nodes 1..N, "n_points": n}``; default: the
+    line, then every polyline's nodes in turn); ``axis``: the mirror's x.  The unknowns
+    ``z`` are, interface by interface, the segment directions and then the ray's
+    (unless held).
     """
 
     def __init__(self, origin, free, fixed, domains, equations, gauge=None, driven=None,

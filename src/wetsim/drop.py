@@ -1,7 +1,9 @@
-"""A finite two-dimensional drop on a rigid flat solid (docs/theory.md section 4.6).
+"""A finite two-dimensional drop, on a rigid flat solid or on the elastic layer
+(docs/theory.md section 4.6).
 
 The drop is symmetric about its axis; the right contact line sits at the origin (so that
-the numbers near it keep their digits) and the axis at ``x = -R`` (``R`` the half-width).  The cap is a free interface from the right line to the apex on the axis,
+the numbers near it keep their digits) and the axis at ``x = -R`` (``R`` the
+half-width).  The cap is a free interface from the right line to the apex on the axis,
 its mirror image the left half.  The liquid is bounded (the drop), so its potential is
 written with two unbounded domains, ``I_L = I_W - I_S``: ``W`` lies below the outer
 surface (the dry solid, the cap, the mirrored cap, the mirrored dry solid), ``S`` is the
@@ -16,9 +18,10 @@ solid.  The cap obeys the liquid-vapour condition (D10) with the Laplace pressur
 ``I_S`` stays exact.  The cap's nodes sit at fixed fractions of its arclength ``L``,
 an unknown with ``dp``: with the apex on the axis, ``x_apex = -R`` (P3), the unknowns
 (segment directions, ``L``, ``dp``; the last two scaled to order 1) and the equations
-balance.  The geometry is a
-declaration of :mod:`wetsim.assembly` (the cap driven by this module's unknowns,
-the domains chains with mirror images); Newton starts from the circle at Young's angle.
+balance.  The geometry is a declaration of :mod:`wetsim.assembly` (the cap driven by
+this module's unknowns, the domains chains with mirror images).
+:class:`DropProblem` solves it on a rigid solid from the circle at Young's angle;
+:class:`ElasticDropProblem` on the layer, the coupled solver's subclass.
 """
 
 import math
