@@ -132,21 +132,28 @@ def test_bad_drops_are_refused_naming_the_key(changes, message):
         case_from_mapping(drop_case(**changes))
 
 
+def solved_study(cases, name, folder):
+    """The dataset of a study whose ``cases`` are solved and written to ``folder``."""
+    from wetsim import io
+
+    paths = []
+    for case_id, case in cases.items():
+        paths.append(folder / f"{case_id}.nc")
+        io.write_case(solve_case(case), paths[-1])
+    io.write_study(paths, name, folder / f"{name}.nc")
+    return io.open_study(folder / f"{name}.nc")
+
+
 def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
     """The study's half-widths become the half_width coordinate of its dataset, and the
     drops table reads every case from it."""
-    from wetsim import captions, io, tables
+    from wetsim import captions, tables
     from wetsim.study import expand_study
 
     cases = expand_study("drops", {"models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.0],
                                    "resolution": "fast", "substrate": {"kind": "rigid"},
                                    "drop": {"half_width": [100, 1000]}})
-    paths = []
-    for case_id, case in cases.items():
-        paths.append(tmp_path / f"{case_id}.nc")
-        io.write_case(solve_case(case), paths[-1])
-    io.write_study(paths, "drops", tmp_path / "drops.nc")
-    dataset = io.open_study(tmp_path / "drops.nc")
+    dataset = solved_study(cases, "drops", tmp_path)
     assert list(dataset.half_width.values) == [100.0, 1000.0]
     columns, rows = tables.drops([dataset])
     assert [row["half_width"] for row in rows] == [100.0, 1000.0]
@@ -230,7 +237,7 @@ def test_the_double_transition_study_draws_and_tabulates(tmp_path):
     """A small study of elastic drops (R = 100 a, softness 0.01 to 100): the angle at a
     moves half-way to Neumann's near gamma/(E a) ~ 4, the apparent angle half-way to the
     lens's near gamma/(E R) ~ 0.5; the figure is drawn."""
-    from wetsim import captions, io, plotting, tables
+    from wetsim import captions, plotting, tables
     from wetsim.study import expand_study
 
     cases = expand_study("double_transition", {
@@ -238,12 +245,7 @@ def test_the_double_transition_study_draws_and_tabulates(tmp_path):
         "drop": {"half_width": [100]},
         "substrate": {"kind": "elastic", "softness": [0.01, 1.0, 10.0, 100.0],
                       "h_over_a": [1e4], "transmission": ["normal"]}})
-    paths = []
-    for case_id, case in cases.items():
-        paths.append(tmp_path / f"{case_id}.nc")
-        io.write_case(solve_case(case), paths[-1])
-    io.write_study(paths, "double_transition", tmp_path / "study.nc")
-    dataset = io.open_study(tmp_path / "study.nc")
+    dataset = solved_study(cases, "double_transition", tmp_path)
     (row,) = tables.double_transition([dataset])[1]
     assert row["converged"] == 4
     assert 1.0 < row["micro_half_softness"] < 10.0

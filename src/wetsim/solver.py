@@ -159,6 +159,17 @@ def _coarser(resolution):
         return None
 
 
+def _error_estimate_solves(solve, resolution, near):
+    """The solves at 2 and 4 times the spacing of the Richardson estimates, each from the
+    solution ``near`` resampled: ``solve(resolution, near, label)`` for each, ``label`` of
+    :data:`SOLVES`.  Returns the two ``(problem, solution)`` pairs, the second ``(None,
+    None)`` where 4 times the spacing no longer resolves a (:func:`_coarser`)."""
+    coarse = solve(resolution.refined(0.5), near, SOLVES[1])
+    coarser_resolution = _coarser(resolution)
+    return coarse, (solve(coarser_resolution, near, SOLVES[2]) if coarser_resolution
+                    else (None, None))
+
+
 def _status(solution, coarse, resolution, what):
     """``(status, reason)`` of a case from its solve and its error-estimate solve."""
     for label, result in (("", solution), ("the error-estimate solve at twice the spacing: ",
@@ -194,11 +205,10 @@ def solve_dft_rigid(case, deadline=None):
     start = time.perf_counter()
     resolution = case.resolution
     problem, interface = _rigid_interface(case, resolution, deadline)
-    solid, near = problem.solid, (problem, interface)
-    _, coarse = _rigid_interface(case, resolution.refined(0.5), deadline, near)
-    coarser_resolution = _coarser(resolution)
-    coarser = coarser_resolution and _rigid_interface(case, coarser_resolution, deadline,
-                                                      near)[1]
+    solid = problem.solid
+    (_, coarse), (_, coarser) = _error_estimate_solves(
+        lambda resolution, near, label: _rigid_interface(case, resolution, deadline, near),
+        resolution, (problem, interface))
     ell = case.measure_distance
 
     def liquid_angle(result):
@@ -264,10 +274,10 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
     near = (problem, problem.join(solution.angles, solution.u))
-    coarse = _coupled(case, case.resolution.refined(0.5), deadline, progress, SOLVES[1], near)
-    coarser_resolution = _coarser(case.resolution)
-    coarser = (_coupled(case, coarser_resolution, deadline, progress, SOLVES[2], near)
-               if coarser_resolution else (None, None))
+    coarse, coarser = _error_estimate_solves(
+        lambda resolution, near, label: _coupled(case, resolution, deadline, progress, label,
+                                                 near),
+        case.resolution, near)
     measure = _elastic_drop_values if case.drop is not None else _elastic_wedge_values
     values, profiles = measure(case, problem, solution, coarse, coarser)
     gradient = problem.displacement_gradient(solution.u)
@@ -407,10 +417,9 @@ def solve_dft_lens(case, deadline=None):
     start = time.perf_counter()
     resolution = case.resolution
     problem, lens = _lens(case, resolution, deadline)
-    near = (problem, lens)
-    _, coarse = _lens(case, resolution.refined(0.5), deadline, near)
-    coarser_resolution = _coarser(resolution)
-    coarser = coarser_resolution and _lens(case, coarser_resolution, deadline, near)[1]
+    (_, coarse), (_, coarser) = _error_estimate_solves(
+        lambda resolution, near, label: _lens(case, resolution, deadline, near),
+        resolution, (problem, lens))
     ell = case.measure_distance
 
     def measured(result):
@@ -467,11 +476,9 @@ def solve_dft_drop(case, deadline=None):
     start = time.perf_counter()
     resolution = case.resolution
     problem, drop = _drop(case, resolution, deadline)
-    near = (problem, drop)
-    coarse_problem, coarse = _drop(case, resolution.refined(0.5), deadline, near)
-    coarser_resolution = _coarser(resolution)
-    coarser_problem, coarser = (_drop(case, coarser_resolution, deadline, near)
-                                if coarser_resolution else (None, None))
+    (coarse_problem, coarse), (coarser_problem, coarser) = _error_estimate_solves(
+        lambda resolution, near, label: _drop(case, resolution, deadline, near),
+        resolution, (problem, drop))
     ell = case.measure_distance
 
     def measured(problem, result):
