@@ -363,7 +363,8 @@ def top_functions(profile, key, n):
 def kernel_split_at(problem, solution):
     """The ``_integral_kernel`` calls of one residual at the converged state, split."""
     z = problem.join(solution.angles, solution.u)
-    _, u, P, lv, liquid, solid = problem.state(z)
+    _, u, P, lv, liquid, solid, origin = problem.state(z)
+    P, lv = P - origin, lv - origin          # the boundaries are in the line's frame
     calls = {"liquid at interface nodes": (liquid, lv), "solid at interface nodes": (solid, lv),
              "liquid at field nodes": (liquid, P[problem.field]),
              "solid at field nodes": (solid, P[problem.field])}

@@ -112,10 +112,10 @@ studies:
     resolution: default
     time_limit: 600
     drop:
-      half_width: [100, 1000, 10000]
+      half_width: [100, 1000, 10000, 100000]
     substrate:
       kind: elastic
-      softness: {logspace: [-2, 3, 6]}
+      softness: {logspace: [-2, 4, 7]}
       h_over_a: [10000]
       transmission: [normal]
 

@@ -385,3 +385,44 @@ def test_telescoped_angles_of_a_spiral_match_the_per_segment_sum():
     values = dm.domain_integral(boundary, targets)
     expected = [_per_segment_integral(boundary, r) for r in targets]
     assert np.allclose(values, expected, rtol=0, atol=1e-12)
+
+
+def _circle_polygon(spacing, radius=20.0, half_angle=1.0):
+    """Vertices every ``spacing`` on the circle whose top touches the origin, walked from
+    +x to -x with the disc on the left, rays along the tangents at the ends; and the index
+    of the top vertex."""
+    n = int(round(radius * half_angle / spacing))
+    angle = np.linspace(half_angle, -half_angle, 2 * n + 1)
+    vertices = np.column_stack([radius * np.sin(angle), radius * (np.cos(angle) - 1.0)])
+    dir_in = np.array([math.cos(angle[0]), -math.sin(angle[0])])
+    dir_out = np.array([-math.cos(angle[-1]), math.sin(angle[-1])])
+    return dm.Boundary(vertices, dir_in, dir_out), vertices, n
+
+
+def test_vertex_deficit_is_the_polygons_departure_from_the_curve():
+    """(D16): at a vertex of a polygon inscribed in a circle (R_c = 20 a) the potential
+    falls short of the circle's by kappa h^2 / 6; corrected, it no longer depends on the
+    spacing h (to 1e-5 up to h = 0.25 a, where the shortfall is 5e-4), while the raw
+    vertex value moves by the full shortfall."""
+    def at_top(spacing):
+        boundary, vertices, top = _circle_polygon(spacing)
+        raw = dm.domain_integral(boundary, vertices[top:top + 1])[0]
+        # walked towards +x: the left neighbour first
+        deficit = dm.vertex_deficit(vertices[top + 1:top + 2], vertices[top:top + 1],
+                                    vertices[top - 1:top])[0]
+        return raw, deficit
+
+    raw_fine, deficit_fine = at_top(0.02)
+    for spacing in (0.25, 0.1, 0.05):
+        raw, deficit = at_top(spacing)
+        assert deficit == pytest.approx(spacing ** 2 / (6 * 20.0), rel=1e-3)
+        assert raw_fine - raw == pytest.approx(deficit - deficit_fine, rel=0.02)
+        assert abs((raw + deficit) - (raw_fine + deficit_fine)) < 0.02 * deficit
+
+
+def test_the_kernel_integrates_to_one_along_a_line():
+    """KERNEL_LINE_INTEGRAL, the weight of (D16): int_0^inf f(r) dr by adaptive quadrature."""
+    inside = quad(pt.f_scalar, 0.0, 1.0)[0]
+    outside = quad(pt.f_scalar, 1.0, math.inf)[0]
+    assert inside == pytest.approx(5.0 / 8.0, rel=1e-10)
+    assert inside + outside == pytest.approx(dm.KERNEL_LINE_INTEGRAL, rel=1e-10)

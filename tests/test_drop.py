@@ -190,11 +190,16 @@ def test_a_stiff_layer_gives_the_rigid_drop():
         rigid.local_angle(rigid_solution, 1.0), abs=2e-3)
 
 
-@pytest.mark.parametrize("softness", [0.01, 1.0])
-def test_an_elastic_drop_pulls_the_solid_with_no_net_force(softness):
-    """The lines' pull against the Laplace pressure on the whole solid, to 1e-3 gamma."""
-    problem, solution = elastic_drop(1e4, softness)
-    assert abs(problem.solid_force(solution)[1]) < 1e-3
+@pytest.mark.parametrize("R, softness", [(100.0, 1.0), (100.0, 10.0), (100.0, 1e4),
+                                         (1e4, 0.01), (1e4, 1.0)])
+def test_an_elastic_drop_pulls_the_solid_with_no_net_force(R, softness):
+    """The liquid is in equilibrium and the vapour pulls on nothing: the load the layer
+    carries, the lines' pull against the Laplace pressure, sums to zero.  The issue asks
+    1e-3 gamma; the vertex deficit (D16) and the drop's DFT window bring it below 3e-4
+    (without them -2e-3 at R = 100 a, softness 1, and -0.13 at softness 100).  Softness
+    1e4 on a small drop (|du/dx| = 4) is the hardest case of the study's grid."""
+    problem, solution = elastic_drop(R, softness)
+    assert abs(problem.solid_force(solution)[1]) < 5e-4
 
 
 def test_a_large_drop_has_the_wedges_angles_at_the_line_at_the_same_softness():

@@ -41,7 +41,8 @@ import numpy as np
 
 from wetsim import geometry
 from wetsim.assembly import Domain, InterfaceSystem
-from wetsim.domain import domain_integral, ray_turn_derivative, vertex_derivatives
+from wetsim.domain import (domain_integral, ray_turn_derivative, vertex_deficit,
+                            vertex_derivatives)
 from wetsim.elastic import influence_matrix
 from wetsim.interface import (FLAT_BOUNDARY_POTENTIAL, FreeInterface, LiquidInterface,
                               SolidShape, liquid_vapour)
@@ -91,6 +92,7 @@ class Fields:
     r_L: np.ndarray         # interface residual I_L + beta I_S - 8/3
     sigma: np.ndarray       # surface stress at the solid nodes, gamma/a
     F: np.ndarray           # depth field (vectorial transmission), else None
+    origin: np.ndarray      # (2,) the frame of the boundaries: (0, height of the line)
     dp: float = 0.0         # Laplace pressure, gamma/a (a drop's; 0 for the wedge)
 
 
@@ -133,7 +135,8 @@ class CoupledProblem:
         s = resolution.arclengths(resolution.solid_growth_ratio, extent, capped_until=dft_extent,
                                   cap=DFT_MAX_SPACING)
         # the contact line is node c, at x = 0
-        self._elastic_surface(np.concatenate([-s[:0:-1], s]), len(s) - 1, h_over_a, extent)
+        self._elastic_surface(np.concatenate([-s[:0:-1], s]), len(s) - 1, h_over_a, extent,
+                              dft_extent)
         self.n_angles = self.free.n_unknowns
         ns, nl = self.n_solid, len(self.free.steps)
         # the DFT part, a declaration (wetsim.assembly): the solid's faces are driven by
@@ -148,23 +151,28 @@ class CoupledProblem:
         self.potential_coefficients = {"liquid": self.c_L, "solid": self.c_S}
         self._fields = None     # (z, Fields) of the last state asked for
 
-    def _elastic_surface(self, x, c, h_over_a, extent):
+    def _elastic_surface(self, x, c, h_over_a, extent, dft_extent, deficit=False):
         """The solid's material nodes ``x`` (the contact line node ``c`` at x = 0, the
-        liquid at x < 0), where the DFT and the continuum stress act, their tensions, the
-        influence matrix and the coefficients of the stress (docs/theory.md section 5)."""
-        dft_extent = self.resolution.dft_extent
+        liquid at x < 0), where the DFT (within ``dft_extent`` of the line) and the
+        continuum stress act, their tensions, the influence matrix and the coefficients of
+        the stress (docs/theory.md section 5).  ``deficit``: the DFT nodes beyond
+        the line's neighbours take the polygon's vertex deficit (D16) out of their stress."""
         self.x, self.c = x, c
         self.n_solid = len(x)
         self.wet = x < 0.0
         gaps = np.diff(x)
         spacing = np.maximum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
-        self.dft = (np.abs(x) <= dft_extent) & (spacing <= DFT_MAX_SPACING)
+        self.dft = (np.abs(x) <= dft_extent) & (spacing <= DFT_MAX_SPACING * (1.0 + 1e-9))
         self.tension = np.where(self.wet, self.gamma_SL, self.gamma_SV)
         self.G = self.influence(x, h_over_a, extent)
         self.field = np.abs(x) <= max(NEAR_FIELD_EXTENT, dft_extent)
         self.depth = np.abs(x) <= max(DEPTH_EXTENT, dft_extent)
         self.laplace = ~self.dft
         self.laplace[[0, -1]] = False
+        nodes = np.arange(self.n_solid)
+        self.deficit_nodes = (deficit & self.dft & (np.abs(nodes - c) >= 2)
+                              & (nodes >= 1) & (nodes <= self.n_solid - 2))
+        self.local = self.laplace | self.deficit_nodes
         self.c_L, self.c_S, self.c_0 = self._field_coefficients()
 
     def influence(self, x, h_over_a, extent):
@@ -228,10 +236,18 @@ class CoupledProblem:
         potentials = [c * domain_integral(boundaries[name], points)
                       for name, c in self.potential_coefficients.items()]
         sigma[self.field] = sum(potentials[1:], potentials[0]) + self.c_0
-        index = np.flatnonzero(self.laplace)
-        sigma[index] += self.tension[index] * geometry.menger_curvature(P[index - 1], P[index],
-                                                               P[index + 1])
+        index = np.flatnonzero(self.local)
+        sigma[index] += self._local_stress(P[index - 1], P[index], P[index + 1], index)
         return sigma
+
+    def _local_stress(self, before, node, after, index):
+        """The stress at the nodes ``index`` that depends on their two neighbours: the
+        continuum's ``tension kappa`` (D14), and on DFT nodes ``-tension`` times the vertex
+        deficit (D16) of the solid's polygon (the self term ``-tension I_S`` at a vertex
+        read as on the smooth surface)."""
+        kappa = geometry.menger_curvature(before, node, after)
+        return self.tension[index] * np.where(self.laplace[index], kappa,
+                                              -vertex_deficit(before, node, after))
 
     def traction(self, P, liquid, solid):
         """Traction per unit undeformed length ``t = -sigma (-Z', X')``, (N_s, 2).
@@ -266,15 +282,26 @@ class CoupledProblem:
         return vectorial_traction(self.x, F, surface_frames(P)[0])
 
     # -- residual and Jacobian -------------------------------------------
+    def frame(self, P):
+        """``(0, height of the contact line)``: the boundaries are built, and the potentials
+        evaluated, in the frame of the line (the potentials do not change under
+        translation), so that the coordinates near it keep their digits when the line has
+        risen by 1e3 a (:meth:`state`)."""
+        return np.array([0.0, P[self.c, 1]])
+
     def state(self, z):
-        """``angles, u, P`` (solid nodes), ``lv`` (interface nodes) and the two boundaries."""
+        """``angles, u, P`` (solid nodes), ``lv`` (interface nodes), the two boundaries (in
+        the line's :meth:`frame`) and the frame's origin."""
         angles, u = self.split(z)
         P = self.surface(u)
-        lines = self.system.polylines(angles, origin=P[self.c],
-                                      driven={"wet": (P[self.c::-1], LEFT),
-                                              "dry": (P[self.c:], RIGHT)})
+        origin = self.frame(P)
+        local = P - origin
+        lines = self.system.polylines(angles, origin=local[self.c],
+                                      driven={"wet": (local[self.c::-1], LEFT),
+                                              "dry": (local[self.c:], RIGHT)})
         boundaries = self.system.boundaries(lines)
-        return angles, u, P, lines["lv"][0], boundaries["liquid"], boundaries["solid"]
+        return (angles, u, P, lines["lv"][0] + origin, boundaries["liquid"],
+                boundaries["solid"], origin)
 
     def fields(self, z):
         """:meth:`state` of ``z`` with ``R_L``, the stress ``sigma`` and (vectorial) ``F``.
@@ -284,11 +311,12 @@ class CoupledProblem:
         """
         if self._fields is not None and np.array_equal(self._fields[0], z):
             return self._fields[1]
-        angles, u, P, lv, liquid, solid = self.state(z)
-        r_L = self.system.equations_at({"lv": (lv, None)}, {"liquid": liquid, "solid": solid})
-        sigma = self.stress(P, {"liquid": liquid, "solid": solid})
-        F = self.depth_field(P, liquid) if self.transmission == "vectorial" else None
-        fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F)
+        angles, u, P, lv, liquid, solid, origin = self.state(z)
+        r_L = self.system.equations_at({"lv": (lv - origin, None)},
+                                       {"liquid": liquid, "solid": solid})
+        sigma = self.stress(P - origin, {"liquid": liquid, "solid": solid})
+        F = self.depth_field(P - origin, liquid) if self.transmission == "vectorial" else None
+        fields = Fields(angles, u, P, lv, liquid, solid, r_L, sigma, F, origin)
         self._fields = (np.array(z, dtype=float), fields)
         return fields
 
@@ -311,7 +339,7 @@ class CoupledProblem:
         """``(d/dx, d/dz, ray)``: the interface equations differentiated with respect to
         every point, and their ray columns (:meth:`wetsim.assembly.InterfaceSystem.point_rows`)."""
         coefficients, _ = self.system.equation_coefficients()
-        return self.system.point_rows(self.boundaries_of(f), f.lv,
+        return self.system.point_rows(self.boundaries_of(f), f.lv - f.origin,
                                       self.system.equation_points(), coefficients)
 
     def jacobian(self, z):
@@ -332,7 +360,8 @@ class CoupledProblem:
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))
         dsig_x[field_points], dsig_z[field_points], ray_sigma = self.system.point_rows(
-            self.boundaries_of(f), P[field_points], field_points, self.potential_coefficients)
+            self.boundaries_of(f), P[field_points] - f.origin, field_points,
+            self.potential_coefficients)
         self._local_stress_derivatives(P, dsig_x, dsig_z)
         dn = self._normal_derivatives(P)
         dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
@@ -345,7 +374,8 @@ class CoupledProblem:
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
             self._vectorial_derivatives(P, f.F, dt)
-            self._depth_derivatives(P, liquid, self.system.vertex_points("liquid")[0], dt)
+            self._depth_derivatives(P - f.origin, liquid, self.system.vertex_points("liquid")[0],
+                                    dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[ni:] = -self.G @ dt[:, 0]
         rows_z[ni:] = -self.G @ dt[:, 1]
@@ -363,7 +393,7 @@ class CoupledProblem:
     def interface_columns(self, f, rows_x, rows_z, ray_interface, ray_sigma):
         """The columns of the interface's unknowns, from the rows differentiated with
         respect to the points (the contact line's share added to its point, in place)."""
-        ray = self._ray_column(f.P, f.liquid, ray_interface["lv"], ray_sigma["lv"])
+        ray = self._ray_column(f.P - f.origin, f.liquid, ray_interface["lv"], ray_sigma["lv"])
         return self.system.chain(rows_x, rows_z, f.angles, {"lv": ray})
 
     def _ray_column(self, P, liquid, d_lv, d_sigma):
@@ -386,8 +416,9 @@ class CoupledProblem:
         return np.concatenate([d_lv, -self.G @ dt.T.ravel()])
 
     def _local_stress_derivatives(self, P, dsig_x, dsig_z):
-        """Continuum stress: d(tension kappa_j)/d(P_{j-1}, P_j, P_{j+1}) by central differences."""
-        j = np.flatnonzero(self.laplace)
+        """:meth:`_local_stress` differentiated with respect to P_{j-1}, P_j, P_{j+1} by
+        central differences."""
+        j = np.flatnonzero(self.local)
         stencil = [P[j - 1], P[j], P[j + 1]]
         for offset in range(3):
             for coord, target in ((0, dsig_x), (1, dsig_z)):
@@ -395,9 +426,9 @@ class CoupledProblem:
                 minus = [p.copy() for p in stencil]
                 plus[offset][:, coord] += LOCAL_STEP
                 minus[offset][:, coord] -= LOCAL_STEP
-                derivative = (geometry.menger_curvature(*plus)
-                              - geometry.menger_curvature(*minus)) / (2 * LOCAL_STEP)
-                target[j, j + offset - 1] += self.tension[j] * derivative
+                derivative = (self._local_stress(*plus, j)
+                              - self._local_stress(*minus, j)) / (2 * LOCAL_STEP)
+                target[j, j + offset - 1] += derivative
 
     def _vectorial_derivatives(self, P, F, dt):
         """Add d(-d(F t)/dx)/dP with F frozen (tangents only), by coloured central differences.

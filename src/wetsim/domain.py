@@ -66,6 +66,7 @@ import numba
 import numpy as np
 
 from wetsim._jit import jit, jit_parallel
+from wetsim.geometry import menger_curvature
 from wetsim.potentials import P_INF, f_scalar, q_remainder_scalar
 
 #: Largest Gauss-Legendre order of the inner-piece integrals (``rho < 1``).  The
@@ -104,6 +105,26 @@ _RULES = gauss_rules(GAUSS_ORDER_BY_HALF_WIDTH)
 #: fraction of the local edge length (a ray takes its adjacent edge's
 #: length, 1 a for the rays of a one-vertex boundary).
 ON_BOUNDARY_RTOL = 1e-12
+
+
+#: ``int_0^inf f(r) dr`` (5/8 inside the core, 3/8 beyond, where f = 3/(2 r^5)).
+KERNEL_LINE_INTEGRAL = 1.0
+
+
+def vertex_deficit(before, node, after):
+    """``kappa h^2 / 6``: how much less the potential of a domain is at the vertex
+    ``node`` of its polygonal boundary than at a point of the smooth curve that the
+    polygon samples (docs/theory.md (D16)); arrays (M, 2).
+
+    Each chord cuts the sagitta ``kappa (s - s_k)(s_(k+1) - s) / 2`` off the domain on
+    its convex side; seen from a vertex within a few a, the missing strip weighs
+    ``f(|s|)`` times its mean depth ``kappa h^2 / 12``, and ``int f ds`` over the whole
+    line is ``2 KERNEL_LINE_INTEGRAL``.  ``kappa`` is the Menger curvature
+    (:func:`wetsim.geometry.menger_curvature`: > 0 where the domain, below a boundary
+    walked towards +x, bulges), ``h^2`` the mean of the two segments' squared lengths.
+    """
+    h2 = 0.5 * (np.sum((node - before) ** 2, axis=1) + np.sum((after - node) ** 2, axis=1))
+    return (2.0 * KERNEL_LINE_INTEGRAL / 12.0) * h2 * menger_curvature(before, node, after)
 
 
 @dataclass(frozen=True, eq=False)

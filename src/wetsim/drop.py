@@ -26,7 +26,7 @@ this module's unknowns, the domains chains with mirror images).
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -35,7 +35,7 @@ from wetsim.assembly import Domain, Fixed, InterfaceSystem, Piece
 from wetsim.coupled import (DFT_MAX_SPACING, HALF_SPACE_EXTENT, SOLID_EXTENT_IN_H,
                             CoupledProblem, Fields)
 from wetsim.elastic import influence_matrix, node_weights
-from wetsim.domain import domain_integral
+from wetsim.domain import domain_integral, vertex_deficit
 from wetsim.interface import FLAT_BOUNDARY_POTENTIAL, FreeInterface, sampled_angles
 from wetsim.newton import newton
 from wetsim.potentials import beta as liquid_solid_ratio
@@ -46,6 +46,15 @@ from wetsim.stress import face_points, stress_coefficients
 #: continuum (P2) beyond.
 CAP_DFT_EXTENT = 50.0
 DFT_SPACING = 2.0
+#: The elastic solid under a drop: the DFT stress within at least FORCE_WINDOW of each
+#: line, on nodes at the resolution's spacing at the line out to SOLID_CORE, with the
+#: vertex deficit (D16) taken out (docs/theory.md section 4.6).  The continuum (D14)
+#: leaves out the far field of the solid's corner at the line: with the window at 6, 12
+#: and 24 a the net force on the solid is -1.2e-3, -1.8e-4 and 7e-5 gamma at softness 1,
+#: 1.2e-3 and 1.9e-4 at 1e3 (R = 100 a, default preset).  Within SOLID_CORE the stress
+#: varies on the scale a, and trapezoids on graded nodes miss 7e-4 gamma per line.
+FORCE_WINDOW = 24.0
+SOLID_CORE = 3.0
 #: Finite-difference step of the curvature's derivatives, a.
 LOCAL_STEP = 1e-7
 #: The apparent angle's circle is fitted to the cap beyond this distance from the line
@@ -113,7 +122,8 @@ class DropProblem:
         self.cap = FreeInterface(np.diff(self.fractions), ray=False)
         n = len(self.cap.steps)
         self.dft = s <= CAP_DFT_EXTENT               # cap nodes 0..n under (P1)
-        self.continuum = np.flatnonzero(~self.dft)
+        # rows with a three-node part: (P2), and (P1) beyond the line's two nodes
+        self.local_rows = np.flatnonzero(~self.dft | (np.arange(n + 1) >= 2))
         self.system = InterfaceSystem(
             self.line, {}, {"dry": Fixed(self.line[None, :], np.array([1.0, 0.0]))},
             (Domain("inside", chain=(Piece("dry", reverse=True), Piece("cap"),
@@ -145,12 +155,17 @@ class DropProblem:
         lines = {"dry": (self.line[None, :], np.array([1.0, 0.0])), "cap": (nodes, None)}
         return self.system.boundaries(lines)
 
-    def curvature(self, nodes):
-        """``kappa`` at the continuum nodes, > 0 for the convex cap (the apex's far
-        neighbour is the mirror image of its near one)."""
+    def local_terms(self, nodes):
+        """The rows' parts that depend on three neighbouring nodes, at :attr:`local_rows`:
+        ``-kappa`` in (P2), the vertex deficit ``kappa h^2 / 6`` of (D16) in (P1) away from
+        the line (kappa > 0 for the convex cap; the apex's far neighbour is the mirror
+        image of its near one)."""
         extended = np.concatenate([nodes, self.mirrored(nodes[-2:-1])])
-        j = self.continuum
-        return -geometry.menger_curvature(extended[j - 1], extended[j], extended[j + 1])
+        j = self.local_rows
+        before, node, after = extended[j + 1], extended[j], extended[j - 1]  # towards +x
+        continuum = ~self.dft[j]
+        return np.where(continuum, -geometry.menger_curvature(before, node, after),
+                        vertex_deficit(before, node, after))
 
     # -- residual and Jacobian -------------------------------------------
     def cap_rows(self, nodes, dp, boundaries):
@@ -160,7 +175,7 @@ class DropProblem:
         r[:-1] = dp + solid_term
         dft = np.flatnonzero(self.dft)
         r[dft] += domain_integral(boundaries["inside"], nodes[dft]) - FLAT_BOUNDARY_POTENTIAL
-        r[self.continuum] -= self.curvature(nodes)
+        r[self.local_rows] += self.local_terms(nodes)
         r[-1] = nodes[-1, 0] + self.half_width         # (P3): the apex on the axis
         return r
 
@@ -179,7 +194,7 @@ class DropProblem:
                                                   {"inside": 1.0})
         rows_x[dft] += inside_x
         rows_z[dft] += inside_z
-        self._curvature_derivatives(nodes, points, rows_x, rows_z)
+        self._local_derivatives(nodes, points, rows_x, rows_z)
         rows_x[-1, points[-1]] = 1.0
         return rows_x, rows_z
 
@@ -213,12 +228,13 @@ class DropProblem:
         jac[:-1, -1] = 1.0 / self.half_width
         return jac
 
-    def _curvature_derivatives(self, nodes, points, rows_x, rows_z):
-        """``-d kappa_j / d(nodes j-1, j, j+1)`` into the continuum rows, by central
-        differences moving every third node at once (a row feels its three nodes only;
-        the apex's mirrored neighbour moves with node n-1, its x mirrored)."""
+    def _local_derivatives(self, nodes, points, rows_x, rows_z):
+        """:meth:`local_terms` differentiated with respect to nodes j-1, j, j+1 into their
+        rows, by central differences moving every third node at once (a row feels its
+        three nodes only; the apex's mirrored neighbour moves with node n-1, its x
+        mirrored)."""
         last = len(nodes) - 1
-        rows = self.continuum
+        rows = self.local_rows
         for colour in range(3):
             moved = np.arange(1 + (colour - 1) % 3, last + 1, 3)    # nodes k = colour mod 3
             owner = rows + (colour - rows + 1) % 3 - 1              # the row's moved node
@@ -227,8 +243,8 @@ class DropProblem:
                 plus, minus = nodes.copy(), nodes.copy()
                 plus[moved, coord] += LOCAL_STEP
                 minus[moved, coord] -= LOCAL_STEP
-                change = (self.curvature(plus) - self.curvature(minus)) / (2 * LOCAL_STEP)
-                target[rows[real], points[owner[real]]] -= change[real]
+                change = (self.local_terms(plus) - self.local_terms(minus)) / (2 * LOCAL_STEP)
+                target[rows[real], points[owner[real]]] += change[real]
 
     # -- start and solve --------------------------------------------------
     def circle_start(self, theta=None):
@@ -328,11 +344,13 @@ class ElasticDropProblem(CoupledProblem):
             extent = HALF_SPACE_EXTENT * max(resolution.extent, half_width)
         else:
             extent = max(resolution.extent, SOLID_EXTENT_IN_H * h_over_a, 4.0 * half_width)
-        rule = dict(capped_until=resolution.dft_extent, cap=DFT_MAX_SPACING)
-        wet = resolution.arclengths(resolution.solid_growth_ratio, half_width, **rule)
-        dry = resolution.arclengths(resolution.solid_growth_ratio, extent, **rule)
+        dft_extent = max(resolution.dft_extent, FORCE_WINDOW)
+        rule = dict(capped_until=dft_extent, cap=DFT_MAX_SPACING)
+        nodes = replace(resolution, core=max(resolution.core, SOLID_CORE))
+        wet = nodes.arclengths(resolution.solid_growth_ratio, half_width, **rule)
+        dry = nodes.arclengths(resolution.solid_growth_ratio, extent, **rule)
         self._elastic_surface(np.concatenate([-wet[::-1], dry[1:]]), len(wet) - 1, h_over_a,
-                              extent)
+                              extent, dft_extent, deficit=True)
         n, ns, c = len(self.drop.cap.steps), self.n_solid, self.c
         self.n_angles = self.drop.n_unknowns            # the cap's unknowns
         self.cap_points = ns + np.arange(n)
@@ -415,15 +433,17 @@ class ElasticDropProblem(CoupledProblem):
             return self._fields[1]
         cap_z, u = self.split(z)
         P = self.surface(u)
+        origin = self.frame(P)
+        local = P - origin
         angles, length, dp = self.drop.split(cap_z)
-        cap = self.drop.cap.nodes(P[self.c], angles, length)
-        lines = {"wet": (P[self.c::-1], None), "dry": (P[self.c:], np.array([1.0, 0.0])),
+        cap = self.drop.cap.nodes(local[self.c], angles, length)
+        lines = {"wet": (local[self.c::-1], None), "dry": (local[self.c:], np.array([1.0, 0.0])),
                  "cap": (cap, None)}
         boundaries = self.system.boundaries(lines)
         r_cap = self.drop.cap_rows(cap, dp, boundaries)
-        sigma = self.stress(P, boundaries) + dp * self.wet     # the pressure on the wet side
-        fields = Fields(cap_z, u, P, cap, boundaries["inside"], boundaries["solid"], r_cap,
-                        sigma, None, dp)
+        sigma = self.stress(local, boundaries) + dp * self.wet     # the pressure on the wet side
+        fields = Fields(cap_z, u, P, cap + origin, boundaries["inside"], boundaries["solid"],
+                        r_cap, sigma, None, origin, dp)
         self._fields = (np.array(z, dtype=float), fields)
         return fields
 
@@ -432,8 +452,8 @@ class ElasticDropProblem(CoupledProblem):
 
     def interface_rows(self, f):
         points = np.concatenate([[self.c], self.cap_points])
-        rows_x, rows_z = self.drop.cap_point_rows(self.system, self.boundaries_of(f), f.lv,
-                                                  points)
+        rows_x, rows_z = self.drop.cap_point_rows(self.system, self.boundaries_of(f),
+                                                  f.lv - f.origin, points)
         return rows_x, rows_z, {}
 
     def interface_columns(self, f, rows_x, rows_z, ray_interface, ray_sigma):
@@ -476,16 +496,9 @@ class ElasticDropProblem(CoupledProblem):
                                        lv, ell, start)
 
     def solid_force(self, solution):
-        """``(F_x, F_z)``, gamma: the capillary force on the right half of the solid and on
-        the whole of it (D15): :func:`face_force` on the deformed segments between the DFT
-        nodes, trapezoids of the nodal tractions beyond them."""
-        z = self.join(solution.angles, solution.u)
-        f = self.fields(z)
-        traction = self.traction_at(z)
-        near = np.flatnonzero(self.dft)
-        first, last = near[0], near[-1]
-        total = face_force(self.theta_Y, self.gamma_SV, f.dp, f.liquid, f.solid,
-                           f.P[first:self.c + 1][::-1], f.P[self.c:last + 1])
-        for part in (slice(0, first + 1), slice(last, self.n_solid)):   # trapezoids outside
-            total += node_weights(self.x[part]) @ traction[part]
+        """``(F_x, F_z)``, gamma: the load that the right half of the layer carries and the
+        whole of it (the halves' F_x cancel): the nodal tractions integrated as the
+        influence matrix reads them, piecewise linear (D15)."""
+        traction = self.traction_at(self.join(solution.angles, solution.u))
+        total = node_weights(self.x) @ traction
         return float(total[0]), float(2.0 * total[1])
