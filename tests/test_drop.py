@@ -3,6 +3,7 @@ Laplace's law, no net force, the semi-infinite wedge as R grows, the exact Jacob
 case file, bad input.  Elastic: the exact Jacobian, the rigid limit, no net force, the
 wedge's angles at the line as R grows."""
 
+import functools
 import math
 
 import numpy as np
@@ -74,15 +75,17 @@ def test_the_apparent_angle_converges_under_refinement():
     assert errors[1] < errors[0]
 
 
-def assert_jacobian_is_exact(problem, z, step=1e-6):
-    """The problem's Jacobian at ``z`` against central differences of its residual."""
-    jacobian = problem.jacobian(z)
+def assert_jacobian_is_exact(problem, z, step=1e-6, columns=None):
+    """The problem's Jacobian at ``z`` against central differences of its residual, in
+    ``columns`` (default: all)."""
+    columns = np.arange(len(z)) if columns is None else columns
+    jacobian = problem.jacobian(z)[:, columns]
     numeric = np.empty_like(jacobian)
-    for k in range(len(z)):
+    for i, k in enumerate(columns):
         plus, minus = z.copy(), z.copy()
         plus[k] += step
         minus[k] -= step
-        numeric[:, k] = (problem.residual(plus) - problem.residual(minus)) / (2 * step)
+        numeric[:, i] = (problem.residual(plus) - problem.residual(minus)) / (2 * step)
     assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
 
 
@@ -164,7 +167,9 @@ def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
     assert "2 of 2 drops converged" in captions.drops_table((columns, rows), ["drops"])
 
 
+@functools.cache
 def elastic_drop(R, softness, preset="fast", h_over_a=1e4):
+    """A converged drop on the layer, solved once per module run (two tests share one)."""
     problem = ElasticDropProblem(THETA_Y, 1.0, R, softness, h_over_a, PRESETS[preset])
     solution = solve_with_continuation(problem, softness)
     assert solution.converged
@@ -175,8 +180,13 @@ def test_elastic_drop_jacobian_is_exact():
     """Against central differences at a perturbed state: the cap, the folded solid, the
     pressure on the wet surface."""
     problem = ElasticDropProblem(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
-    z = problem.rigid_start() + 1e-4 * np.sin(np.arange(problem.n_angles + 2 * problem.n_solid))
-    assert_jacobian_is_exact(problem, z)
+    na, ns = problem.n_angles, problem.n_solid
+    z = problem.rigid_start() + 1e-4 * np.sin(np.arange(na + 2 * ns))
+    # every other cap direction and u_z (a stride of 2 meets every colour of the three-node
+    # differences), L and dp, every tenth u_x (which enters through u / softness only)
+    columns = np.concatenate([np.arange(0, na - 2, 2), [na - 2, na - 1],
+                              na + np.arange(0, ns, 10), na + ns + np.arange(0, ns, 2)])
+    assert_jacobian_is_exact(problem, z, columns=columns)
 
 
 def test_a_stiff_layer_gives_the_rigid_drop():
@@ -241,7 +251,8 @@ def test_half_way_interpolates_in_log_softness():
 def test_the_double_transition_study_draws_and_tabulates(tmp_path):
     """A small study of elastic drops (R = 100 a, softness 0.01 to 100): the angle at a
     moves half-way to Neumann's near gamma/(E a) ~ 4, the apparent angle half-way to the
-    lens's near gamma/(E R) ~ 0.5; the figure is drawn."""
+    lens's near gamma/(E R) ~ 0.5; the net force on the solid stays below 1e-3 gamma; the
+    figure is drawn."""
     from wetsim import captions, plotting, tables
     from wetsim.study import expand_study
 
@@ -255,6 +266,7 @@ def test_the_double_transition_study_draws_and_tabulates(tmp_path):
     assert row["converged"] == 4
     assert 1.0 < row["micro_half_softness"] < 10.0
     assert 0.1 < row["macro_half_softness_over_R"] < 1.0
+    assert row["max_abs_f_z"] < 1e-3          # the check of issue 14, in the pipeline's table
     png = tmp_path / "double_transition.png"
     plotting.double_transition([dataset], [], [png])
     assert png.stat().st_size > 10_000

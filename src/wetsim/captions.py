@@ -472,8 +472,9 @@ def transition_sentence(rows):
              f"at gamma/(E a) = {number(r['micro_half_softness'])}; theta_macro to "
              f"{number(r['theta_macro_softest'])} (the lens {number(r['theta_macro_limit'])}), "
              f"half-way at gamma/(E a) = {number(r['macro_half_softness'])}, gamma/(E R) = "
-             f"{number(r['macro_half_softness_over_R'])}; {number(r['mean_wall_time'])} s per "
-             f"case" for r in rows]
+             f"{number(r['macro_half_softness_over_R'])}; net force on the solid at most "
+             f"{number(r['max_abs_f_z'])}; {number(r['mean_wall_time'])} s per case"
+             for r in rows]
     return ("The transitions (NaN: not reached on the grid): " + _sentence(parts)) if parts \
         else "No drop series."
 
@@ -613,7 +614,9 @@ def double_transition_table(table, studies):
         f"from its stiffest converged value to Neumann's liquid angle, and the apparent "
         f"angle half-way from Young's to that of a liquid lens on a level bath "
         f"(theta_L + theta_S - pi with Neumann's angles), by log-linear interpolation, the "
-        f"latter also as gamma/(E R); the mean cost per case.", transition_sentence(table[1])])
+        f"latter also as gamma/(E R); the largest |f_z| over the converged cases (the net "
+        f"force on the solid, zero in equilibrium); the mean cost per case.",
+        transition_sentence(table[1])])
 
 
 TABLES = {

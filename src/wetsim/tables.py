@@ -369,7 +369,8 @@ def drops(datasets):
 TRANSITION_COLUMNS = ("theta_Y", "gamma_SV", "h_over_a", "half_width", "cases",
                       "converged", "theta_L_stiffest", "theta_L_softest", "theta_L_limit",
                       "micro_half_softness", "theta_macro_softest", "theta_macro_limit",
-                      "macro_half_softness", "macro_half_softness_over_R", "mean_wall_time")
+                      "macro_half_softness", "macro_half_softness_over_R", "max_abs_f_z",
+                      "mean_wall_time")
 
 
 def drop_series(datasets):
@@ -413,7 +414,8 @@ def double_transition(datasets):
     softness at which the angle at a (``theta_L``, the microscopic one) has moved half-way
     from its stiffest converged value to Neumann's, and the apparent angle
     (``theta_macro``) half-way from Young's to the lens's (:func:`drop_soft_limits`); the
-    latter also in units of R (gamma/(E R))."""
+    latter also in units of R (gamma/(E R)); the largest net force on the solid over the
+    converged cases (zero in equilibrium: the lines' pull against the Laplace pressure)."""
     rows = []
     for selection, series in drop_series(datasets):
         ok = (series.converged.values == 1) & np.isfinite(series.theta_macro.values)
@@ -434,6 +436,7 @@ def double_transition(datasets):
             theta_L_limit=micro_limit, micro_half_softness=micro_half,
             theta_macro_softest=last(macro), theta_macro_limit=macro_limit,
             macro_half_softness=macro_half, macro_half_softness_over_R=macro_half / R,
+            max_abs_f_z=float(np.max(np.abs(series.f_z.values[ok]))) if ok.any() else math.nan,
             mean_wall_time=float(np.nanmean(series.wall_time.values))))
     return TRANSITION_COLUMNS, rows
 
