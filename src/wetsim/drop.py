@@ -13,6 +13,7 @@ solid.  The cap obeys the liquid-vapour condition (D10) with the Laplace pressur
     DFT, within CAP_DFT_EXTENT of the line:  I_W - (1 - beta) I_S - 8/3 + dp = 0   (P1)
     beyond (continuum):                      dp - kappa - (1 - beta) I_S      = 0   (P2)
 
+and in (P1) the vertex deficit ``+kappa h^2 / 6`` (D16) beyond the line's two nodes;
 ``kappa`` the cap's curvature (three nodes; the apex's neighbour is its mirror image):
 ``I_W -> 8/3 - kappa`` on a gently curved boundary far from the line (D14), and
 ``I_S`` stays exact.  The cap's nodes sit at fixed fractions of its arclength ``L``,
