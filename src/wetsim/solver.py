@@ -170,6 +170,17 @@ def _error_estimate_solves(solve, resolution, near):
                     else (None, None))
 
 
+def _solved_with_estimates(solve, case, deadline):
+    """``problem, solution, coarse, coarser``: ``solve(case, resolution, deadline[, near])``
+    at the case's resolution, then from its solution the error-estimate solves
+    (:func:`_error_estimate_solves`, each a ``(problem, solution)`` pair)."""
+    problem, solution = solve(case, case.resolution, deadline)
+    coarse, coarser = _error_estimate_solves(
+        lambda resolution, near, label: solve(case, resolution, deadline, near),
+        case.resolution, (problem, solution))
+    return problem, solution, coarse, coarser
+
+
 def _status(solution, coarse, resolution, what):
     """``(status, reason)`` of a case from its solve and its error-estimate solve."""
     for label, result in (("", solution), ("the error-estimate solve at twice the spacing: ",
@@ -204,11 +215,9 @@ def solve_dft_rigid(case, deadline=None):
     """
     start = time.perf_counter()
     resolution = case.resolution
-    problem, interface = _rigid_interface(case, resolution, deadline)
+    problem, interface, (_, coarse), (_, coarser) = _solved_with_estimates(
+        _rigid_interface, case, deadline)
     solid = problem.solid
-    (_, coarse), (_, coarser) = _error_estimate_solves(
-        lambda resolution, near, label: _rigid_interface(case, resolution, deadline, near),
-        resolution, (problem, interface))
     ell = case.measure_distance
 
     def liquid_angle(result):
@@ -416,10 +425,7 @@ def solve_dft_lens(case, deadline=None):
     """
     start = time.perf_counter()
     resolution = case.resolution
-    problem, lens = _lens(case, resolution, deadline)
-    (_, coarse), (_, coarser) = _error_estimate_solves(
-        lambda resolution, near, label: _lens(case, resolution, deadline, near),
-        resolution, (problem, lens))
+    problem, lens, (_, coarse), (_, coarser) = _solved_with_estimates(_lens, case, deadline)
     ell = case.measure_distance
 
     def measured(result):
@@ -475,10 +481,8 @@ def solve_dft_drop(case, deadline=None):
     """
     start = time.perf_counter()
     resolution = case.resolution
-    problem, drop = _drop(case, resolution, deadline)
-    (coarse_problem, coarse), (coarser_problem, coarser) = _error_estimate_solves(
-        lambda resolution, near, label: _drop(case, resolution, deadline, near),
-        resolution, (problem, drop))
+    problem, drop, (coarse_problem, coarse), (coarser_problem, coarser) = (
+        _solved_with_estimates(_drop, case, deadline))
     ell = case.measure_distance
 
     def measured(problem, result):
