@@ -118,14 +118,8 @@ class CoupledProblem:
 
     def __init__(self, theta_Y, gamma_SV, softness, h_over_a, resolution,
                  transmission="normal", horizontal_displacement=False):
-        self.theta_Y = theta_Y
-        self.transmission = transmission
-        self.horizontal_displacement = horizontal_displacement
-        self.gamma_SV = gamma_SV
-        self.gamma_SL = gamma_SV - math.cos(theta_Y)
-        self.beta = float(liquid_solid_ratio(theta_Y))
-        self.softness = softness
-        self.resolution = resolution
+        self._set_model(theta_Y, gamma_SV, softness, resolution, transmission,
+                        horizontal_displacement)
         dft_extent = resolution.dft_extent
         self.free = FreeInterface(np.diff(resolution.arclengths()))
         if math.isinf(h_over_a):
@@ -150,6 +144,18 @@ class CoupledProblem:
                     "n_points": ns + nl})
         self.potential_coefficients = {"liquid": self.c_L, "solid": self.c_S}
         self._fields = None     # (z, Fields) of the last state asked for
+
+    def _set_model(self, theta_Y, gamma_SV, softness, resolution, transmission,
+                   horizontal_displacement):
+        """The physical parameters, the tensions that follow from them and the resolution."""
+        self.theta_Y = theta_Y
+        self.transmission = transmission
+        self.horizontal_displacement = horizontal_displacement
+        self.gamma_SV = gamma_SV
+        self.gamma_SL = gamma_SV - math.cos(theta_Y)
+        self.beta = float(liquid_solid_ratio(theta_Y))
+        self.softness = softness
+        self.resolution = resolution
 
     def _elastic_surface(self, x, c, h_over_a, extent, dft_extent, deficit=False):
         """The solid's material nodes ``x`` (the contact line node ``c`` at x = 0, the

@@ -331,14 +331,7 @@ class ElasticDropProblem(CoupledProblem):
     """
 
     def __init__(self, theta_Y, gamma_SV, half_width, softness, h_over_a, resolution):
-        self.theta_Y = theta_Y
-        self.transmission = "normal"
-        self.horizontal_displacement = False
-        self.gamma_SV = gamma_SV
-        self.gamma_SL = gamma_SV - math.cos(theta_Y)
-        self.beta = float(liquid_solid_ratio(theta_Y))
-        self.softness = softness
-        self.resolution = resolution
+        self._set_model(theta_Y, gamma_SV, softness, resolution, "normal", False)
         self.half_width = half_width
         self.drop = DropProblem(theta_Y, gamma_SV, half_width, resolution)
         if math.isinf(h_over_a):
