@@ -121,7 +121,7 @@ studies:
 
   # Hard cases: the corners of the range (gamma_SL > 0 needs gamma_SV > cos theta_Y,
   # so the wetting corner starts at gamma_SV = 1).  Table stress.
-  stress_wetting:
+  hard_cases_wetting:
     description: corners of the range, theta_Y = 0.1 (gamma_SL = gamma_SV - 0.995)
     models: [analytic, dft]
     theta_Y: [0.1]
@@ -133,7 +133,7 @@ studies:
       softness: [1.0e-4, 10000]
       h_over_a: [10, 10000, .inf]
       transmission: [normal, vectorial]
-  stress_nonwetting:
+  hard_cases_nonwetting:
     description: corners of the range, theta_Y = pi - 0.1
     models: [analytic, dft]
     theta_Y: [3.0415926535897931]
@@ -179,7 +179,7 @@ figures:
   double_transition: {studies: [double_transition]}
 
 tables:
-  stress: {studies: [stress_wetting, stress_nonwetting]}
+  hard_cases: {studies: [hard_cases_wetting, hard_cases_nonwetting]}
   limits: {studies: [fig4, fig4_dft]}
   fig2_dft_vs_eq3: {studies: [fig2]}
   fig4_dft_vs_analytic: {studies: [fig4_dft]}

@@ -1,4 +1,5 @@
-"""Error bars that can be trusted, and the accuracy-cost analysis (wetsim.accuracy).
+"""Error bars that can be trusted, and the accuracy-cost analysis (wetsim.studies.accuracy,
+wetsim.outputs.accuracy_cost).
 
 The Richardson estimates stored with every DFT case are checked against
 errors known independently: on a flat rigid solid Young's law is exact, so
@@ -11,10 +12,11 @@ import math
 import numpy as np
 import pytest
 
-from wetsim import accuracy
-from wetsim.resolution import PRESETS
-from wetsim.scene import ParameterError, case_from_mapping
-from wetsim.solver import solve_case
+from wetsim.cases.case import ParameterError, case_from_mapping
+from wetsim.cases.resolution import PRESETS
+from wetsim.cases.solver import solve_case
+from wetsim.outputs import accuracy_cost
+from wetsim.studies import accuracy
 
 
 @pytest.mark.parametrize("preset", ["fast", "default"])
@@ -91,7 +93,7 @@ def test_pareto_front_keeps_only_points_nothing_beats():
 
 def test_target_error_picks_a_measured_setting_that_meets_it():
     """The cheapest measured setting whose worst error over the kind's cases meets the target."""
-    from wetsim.resolution import measured_settings, setting_for_error
+    from wetsim.cases.resolution import measured_settings, setting_for_error
 
     for kind in ("rigid", "normal", "vectorial"):
         rows = [row for row in measured_settings() if row[0] == kind]
@@ -131,7 +133,7 @@ def test_proposed_presets_are_the_cheapest_combinations_that_meet_each_target():
             # extent: error 2e-4, 1e-4 (default), 5e-5 at cost 0.8, 1, 1.25
             row("extent", 1000, 2e-4, 0.8), row("extent", 2000, 1e-4, 1.0),
             row("extent", 4000, 5e-5, 1.25)]
-    _, (loose, tight, impossible) = accuracy.propose_presets(
+    _, (loose, tight, impossible) = accuracy_cost.propose_presets(
         rows, {"loose": 7e-4, "tight": 1.6e-4, "impossible": 1e-6})
     # loose: (0.1, 1000) errs 6e-4 at 0.4 s, the cheapest of all
     assert (loose["spacing_at_line"], loose["extent"]) == (0.1, 1000) and loose["reachable"]

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from compliance_checker.runner import CheckSuite, ComplianceChecker
 
-from wetsim import io
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.solver import solve_case
+from wetsim.io import netcdf
 
 CheckSuite.load_all_available_checkers()
 
@@ -45,15 +45,15 @@ def files(tmp_path_factory):
         case = case_from_mapping({"theta_Y": 0.96, "gamma_SV": 1.0, "resolution": "fast",
                                   **mapping})
         paths[name] = folder / f"{name}.nc"
-        io.write_case(solve_case(case), paths[name])
+        netcdf.write_case(solve_case(case), paths[name])
     failed = case_from_mapping({"theta_Y": 0.96, "gamma_SV": 1.0, "resolution": "fast",
                                 **KINDS["dft_normal"],
                                 "substrate": {**KINDS["dft_normal"]["substrate"],
                                               "softness": 3.0}})
     paths["failed"] = folder / "failed.nc"
-    io.write_case(solve_case(failed, time_limit=0.05), paths["failed"])
+    netcdf.write_case(solve_case(failed, time_limit=0.05), paths["failed"])
     paths["dataset"] = folder / "dataset.nc"
-    io.write_study([paths["dft_normal"], paths["failed"]], "mixed", paths["dataset"])
+    netcdf.write_study([paths["dft_normal"], paths["failed"]], "mixed", paths["dataset"])
     return paths
 
 
@@ -64,6 +64,6 @@ def test_every_kind_of_file_is_cf_clean(files, name):
 
 def test_a_combined_dataset_keeps_nan_where_a_case_failed(files):
     """Counts that a failed case lacks become NaN in the dataset, never a cast integer."""
-    nodes = io.open_study(files["dataset"]).n_nodes.values.ravel()
+    nodes = netcdf.open_study(files["dataset"]).n_nodes.values.ravel()
     assert np.isnan(nodes).sum() == 1                    # the case out of time
-    assert nodes[np.isfinite(nodes)][0] == io.open_case(files["dft_normal"]).n_nodes.item()
+    assert nodes[np.isfinite(nodes)][0] == netcdf.open_case(files["dft_normal"]).n_nodes.item()

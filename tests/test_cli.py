@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from wetsim import wedge
-from wetsim.cli import main
-from wetsim.io import open_case
+from wetsim.cli.main import main
+from wetsim.io.netcdf import open_case
+from wetsim.physics import wedge
 
 KEYS = {"model", "theta_L", "theta_S", "theta_SL", "theta_SV", "f_z", "f_t", "f_n"}
 
@@ -85,7 +85,7 @@ def test_k_enters_as_k_times_softness(capsys):
     (["--theta-y", "1", "--softness", "1", "--k", "0"], ["--k", "(0, inf)"]),
 ])
 def test_out_of_range_input_exits_non_zero_naming_the_parameter(args, words):
-    proc = subprocess.run([sys.executable, "-m", "wetsim.cli", "angles", *args],
+    proc = subprocess.run([sys.executable, "-m", "wetsim.cli.main", "angles", *args],
                           capture_output=True, text=True)
     assert proc.returncode != 0
     for word in words:

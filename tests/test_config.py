@@ -3,6 +3,8 @@
 import copy
 import math
 import re
+import subprocess
+import sys
 from dataclasses import fields, replace
 from pathlib import Path
 
@@ -11,10 +13,16 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from wetsim.resolution import KNOBS, PRESETS, Resolution, resolution_from
-from wetsim.scene import ParameterError, case_from_mapping
-from wetsim.study import (FIXED_SUBSTRATE_KEYS, STUDY_KEYS, SWEPT_SUBSTRATE_KEYS, expand_config,
-                          time_limits)
+from wetsim import outputs
+from wetsim.cases.case import ParameterError, case_from_mapping
+from wetsim.cases.resolution import KNOBS, PRESETS, Resolution, resolution_from
+from wetsim.studies.grid import (
+    FIXED_SUBSTRATE_KEYS,
+    STUDY_KEYS,
+    SWEPT_SUBSTRATE_KEYS,
+    expand_config,
+    time_limits,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -28,12 +36,12 @@ def check(config):
 
 
 def schema_check(config):
-    """The schema alone (workflow/rules/common.smk applies it before wetsim.study)."""
+    """The schema alone (workflow/rules/common.smk applies it before wetsim.studies.grid)."""
     validate(copy.deepcopy(config), str(SCHEMA))
 
 
 def code_check(config):
-    """wetsim.study alone, without the schema: the Python validation must stand on its own."""
+    """wetsim.studies.grid alone, without the schema: the Python validation must stand on its own."""
     return expand_config(copy.deepcopy(config))[0]
 
 
@@ -87,8 +95,8 @@ def test_unknown_keys_are_refused(path, value, code_refuses):
 
 
 @pytest.mark.parametrize("path, value, schema_says, code_says", [
-    (("studies", "fig4", "theta_Y"), "0.96", r"'0\.96' is not of type 'number', 'array', 'object'",
-     r"theta_Y: expected a number, got '0\.96'"),
+    (("studies", "fig4", "theta_Y"), "0.96 rad", r"'0\.96 rad' does not match",
+     r"theta_Y: expected a number, got '0\.96 rad'"),
     (("studies", "fig4", "substrate", "transmission"), ["elastic"],
      r"'elastic' is not one of \['normal', 'vectorial'\]",
      r"substrate\.transmission = 'elastic' is not one of normal, vectorial"),
@@ -128,6 +136,23 @@ def test_a_time_limit_below_one_second_or_not_whole_is_refused(path, value, sche
         schema_check(config)
     with pytest.raises(ParameterError, match=code_says):
         time_limits(config, *expand_config(config))
+
+
+@pytest.mark.parametrize("kind", ["figures", "tables"])
+def test_the_schema_names_no_output_only_their_form(kind):
+    """Any output name passes the schema (workflow/rules/common.smk checks it against the
+    modules of wetsim.outputs, tests/test_workflow.py); a name that is no module name, or
+    an entry without studies, does not."""
+    schema_check(_edit((kind,), {"an_output_to_come": {"studies": ["fig2"]}}))
+    with pytest.raises(WorkflowError, match="does not match"):
+        schema_check(_edit((kind,), {"../fig2": {"studies": ["fig2"]}}))
+    with pytest.raises(WorkflowError, match="'studies' is a required property"):
+        schema_check(_edit((kind,), {"limits": {}}))
+
+
+def test_every_output_of_the_default_config_is_an_output_module_of_its_kind():
+    for kind in ("figure", "table"):
+        assert set(DEFAULT[f"{kind}s"]) <= set(outputs.names(kind)), kind
 
 
 def test_case_ids_are_stable_and_readable():
@@ -183,7 +208,7 @@ def test_grid_values_equal_to_6_digits_are_different_cases():
 
 def test_two_studies_mapping_different_cases_to_one_file_are_refused(monkeypatch):
     """A hash collision (forced here) between two studies names both of them."""
-    from wetsim.scene import Case
+    from wetsim.cases.case import Case
 
     monkeypatch.setattr(Case, "digest", lambda self: "00000000")
     config = copy.deepcopy(DEFAULT)
@@ -235,11 +260,13 @@ def _schema():
 
 
 def _explicit_resolution_schema():
-    return _schema()["$defs"]["resolution"]["else"]["else"]["properties"]
+    """The resolution's explicit values, defined in the case schema (the config's refers to it)."""
+    case_schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "case.schema.yaml").read_text())
+    return case_schema["$defs"]["resolution"]["else"]["else"]["properties"]
 
 
 def test_the_schema_knows_every_key_the_code_accepts():
-    """Keys of the schema against the code's own lists (wetsim.study, wetsim.resolution)."""
+    """Keys of the schema against the code's own lists (wetsim.studies.grid, wetsim.cases.resolution)."""
     defs = _schema()["$defs"]
     assert set(defs["study"]["properties"]) == STUDY_KEYS
     branches = {b["if"]["properties"]["kind"]["const"]: set(b["then"]["properties"])
@@ -251,7 +278,7 @@ def test_the_schema_knows_every_key_the_code_accepts():
     assert set(ladders) == set(KNOBS) | {"refinement"}
 
 
-#: Values on both sides of every bound of wetsim.resolution.Resolution.__post_init__.
+#: Values on both sides of every bound of wetsim.cases.resolution.Resolution.__post_init__.
 RESOLUTION_EDGES = [
     ("spacing_at_line", v) for v in (0.0, 1e-9, 1.0, 1.0 + 1e-9)] + [
     (k, v) for k in ("growth_ratio", "solid_growth_ratio") for v in (1 - 1e-9, 1.0, 4.0, 4 + 1e-9)] + [
@@ -281,18 +308,19 @@ def test_schema_and_code_agree_on_the_resolution_ranges(key, value):
         assert getattr(resolution, key) == value
 
 
-# -- every key the README documents is accepted ---------------------------------------
+# -- every key the configuration reference documents is accepted ----------------------
 
-README = (ROOT / "README.md").read_text()
+#: config/README.md, generated from the schemas (docs/config_reference.py).
+REFERENCE = (ROOT / "config" / "README.md").read_text()
 
-#: The minimal study that the README's keys are added to, one at a time.
+#: The minimal study that the reference's keys are added to, one at a time.
 BASE = {"studies": {"s": {"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}}},
         "figures": {}, "tables": {}}
 ELASTIC = {"kind": "elastic", "softness": [0.0, 1.0]}
 
-#: README key -> (the path it is set at in BASE, an example value).
-README_KEYS = {
-    # top level (README Tour: time_limit, the convergence section, closure_k, scenes)
+#: Documented key -> (the path it is set at in BASE, an example value).
+DOCUMENTED_KEYS = {
+    # top level: time_limit, the convergence section, closure_k, scenes
     "time_limit": (("time_limit",), 600),
     "closure_k": (("closure_k",), 0.3),
     "scene": (("scene",), "config/scenes/paper.yaml"),
@@ -309,7 +337,7 @@ README_KEYS = {
         "fig1_profiles", "fig1c_saturation", "fig2_liquid_vs_solid_angle",
         "fig4_angles_vs_softness")}),
     "tables": (("tables",), {name: {"studies": ["s"]} for name in (
-        "limits", "fig2_dft_vs_eq3", "fig4_dft_vs_analytic", "saturation", "stress")}),
+        "limits", "fig2_dft_vs_eq3", "fig4_dft_vs_analytic", "saturation", "hard_cases")}),
     # study keys
     "models": (("studies", "s", "models"), ["analytic", "dft"]),
     "theta_Y": (("studies", "s", "theta_Y"), [0.5, 0.96]),
@@ -334,15 +362,15 @@ README_KEYS = {
         ("extent", 1000.0), ("solid_growth_ratio", 1.24), ("dft_extent", 3.0),
         ("tolerance", 1e-9), ("max_iterations", 40), ("target_error", 1e-3))},
 }
-#: Keys the README does not name but the code accepts: config/config.yaml's descriptions,
-#: and the preset that explicit resolution values apply over (wetsim.resolution).
+#: More documented keys: a study's description, and the preset that explicit resolution
+#: values apply over (wetsim.cases.resolution).
 OTHER_KEYS = {"description": (("studies", "s", "description"), "a study"),
               "resolution.preset": (("studies", "s", "resolution"),
                                     {"preset": "fast", "tolerance": 1e-10})}
 
 
 def _with_key(config, name):
-    path, value = {**README_KEYS, **OTHER_KEYS}[name]
+    path, value = {**DOCUMENTED_KEYS, **OTHER_KEYS}[name]
     node = config
     for key in path[:-1]:
         node = node[key]
@@ -352,41 +380,47 @@ def _with_key(config, name):
     return config
 
 
-def _readme_resolution_keys():
-    """The keys the README's Resolution bullet lists as explicit values over a preset."""
-    match = re.search(r"explicit\s+values over a preset \((.*?)\), or `\{target_error", README,
-                      re.DOTALL)
-    assert match, "README: the Resolution bullet no longer lists its explicit keys"
-    return set(re.findall(r"`(\w+)`", match.group(1)))
+def _reference_keys(prefix):
+    """The keys of the study configuration's rows of the reference under ``prefix``."""
+    study = REFERENCE.split("## A case")[0]
+    return set(re.findall(rf"^\| `{re.escape(prefix)}(\w+)`", study, re.MULTILINE))
 
 
-def test_the_list_of_readme_keys_is_the_readmes():
-    """Every key below is documented in the README, and every explicit resolution key the
-    README lists is below (a key added to the README must be added here, and to the schema)."""
-    for name in README_KEYS:
+def test_the_list_of_documented_keys_is_the_references():
+    """Every key below is in config/README.md, and every resolution key and substrate key
+    of a study there is below (a key added to a schema must be added here)."""
+    for name in DOCUMENTED_KEYS:
         key = re.split(r"[.=]", name)[-1]
-        assert re.search(rf"`\{{?{key}\b", README), name
-    readme = _readme_resolution_keys()
-    assert readme >= {"spacing_at_line", "growth_ratio", "core", "extent", "solid_growth_ratio",
-                      "dft_extent", "tolerance", "max_iterations"}
-    assert readme <= {name.split(".")[1] for name in README_KEYS if name.startswith("resolution.")}
+        assert re.search(rf"\b{key}\b", REFERENCE), name
+    resolution = _reference_keys("studies.NAME.resolution.")
+    assert resolution == {name.split(".")[1] for name in DOCUMENTED_KEYS
+                          if name.startswith("resolution.")} | {"preset"}
+    substrate = _reference_keys("studies.NAME.substrate.") - {"kind"}
+    assert substrate <= set(DOCUMENTED_KEYS)
 
 
-@pytest.mark.parametrize("name", [*README_KEYS, *OTHER_KEYS])
-def test_every_readme_key_is_accepted_by_the_schema_and_the_code(name):
+def test_the_reference_is_generated_from_the_schemas():
+    """config/README.md is what docs/config_reference.py writes from workflow/schemas/."""
+    result = subprocess.run([sys.executable, str(ROOT / "docs" / "config_reference.py"),
+                             "--check"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+
+
+@pytest.mark.parametrize("name", [*DOCUMENTED_KEYS, *OTHER_KEYS])
+def test_every_documented_key_is_accepted_by_the_schema_and_the_code(name):
     config = _with_key(copy.deepcopy(BASE), name)
     schema_check(config)
     studies = code_check(config)
     if name.startswith("resolution.") and name != "resolution.target_error":
         # the value reaches the case (over the default preset, or the one named)
         (case,) = studies["s"].values()
-        spec = dict({**README_KEYS, **OTHER_KEYS}[name][1])
+        spec = dict({**DOCUMENTED_KEYS, **OTHER_KEYS}[name][1])
         preset = PRESETS[spec.pop("preset", "default")]
         assert case.resolution == replace(preset, **spec)
         assert all(getattr(case.resolution, key) == value for key, value in spec.items())
 
 
-def test_a_config_with_every_readme_key_at_once_is_valid():
+def test_a_config_with_every_documented_key_at_once_is_valid():
     config = copy.deepcopy(BASE)
     config["studies"]["s"] = {"description": "rigid", "models": ["analytic", "dft"],
                               "theta_Y": {"linspace": [0.5, 1.0, 2]}, "gamma_SV": [1.0, 1.2],
@@ -403,7 +437,62 @@ def test_a_config_with_every_readme_key_at_once_is_valid():
                                             "transmission": "vectorial",
                                             "horizontal_displacement": True}}
     for name in ("time_limit", "closure_k", "scene", "convergence", "figures", "tables"):
-        config[name] = copy.deepcopy(README_KEYS[name][1])
+        config[name] = copy.deepcopy(DOCUMENTED_KEYS[name][1])
     schema_check(config)
     studies = code_check(config)
     assert len(studies["s"]) == 2 * 2 * 2 * 2 and len(studies["e"]) == 2 * 2 * 2
+
+
+@pytest.mark.parametrize("text, number", [("inf", math.inf), (".inf", math.inf),
+                                          ("Infinity", math.inf), ("1e3", 1000.0)])
+def test_a_number_written_as_text_is_accepted_as_the_documents_write_it(text, number):
+    """``h_over_a: inf`` (the documents' spelling; YAML reads it as text) in a study and in a
+    case, by the schema and by the code alike."""
+    config = _edit(("studies", "fig4", "substrate", "h_over_a"), [text])
+    schema_check(config)
+    assert {case.h_over_a for case in code_check(config)["fig4"].values()} == {number}
+    case = yaml.safe_load(f"theta_Y: 0.96\ngamma_SV: 1.0\nmodel: dft\n"
+                          f"substrate: {{kind: elastic, softness: 10, h_over_a: {text}}}\n")
+    assert case_from_mapping(case).h_over_a == number
+
+
+CASE_SCHEMA = ROOT / "workflow" / "schemas" / "case.schema.yaml"
+CASES = [
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+      "substrate": {"kind": "elastic", "softness": 10, "h_over_a": 1000}}, True),
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "drop": {"half_width": 1000},
+      "substrate": {"kind": "rigid"}, "resolution": {"target_error": 1e-3}}, True),
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 3.0, "substrate": {"kind": "liquid"},
+      "resolution": {"preset": "fast", "tolerance": 1e-10}}, True),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid", "theta_S": 2.5},
+      "measure_distance": 2.0, "closure_k": 0.3}, True),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"}, "colour": "red"}, False),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "plastic"}}, False),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "elastic", "softness": "soft"}},
+     False),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "elastic"}}, False),
+    ({"theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "liquid", "softness": 1}}, False),
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"},
+      "resolution": "medium"}, False),
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"},
+      "resolution": {"spacing_at_line": 0.9}}, False),
+    ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"},
+      "drop": {}}, False),
+]
+
+
+@pytest.mark.parametrize("case, valid", CASES)
+def test_the_case_schema_and_the_code_agree(case, valid):
+    """workflow/schemas/case.schema.yaml (which config/README.md documents) accepts the cases
+    that wetsim.cases.case accepts, and refuses those it refuses."""
+    try:
+        validate(copy.deepcopy(case), str(CASE_SCHEMA))
+        schema_accepts = True
+    except WorkflowError:
+        schema_accepts = False
+    try:
+        case_from_mapping(copy.deepcopy(case))
+        code_accepts = True
+    except ParameterError:
+        code_accepts = False
+    assert schema_accepts == code_accepts == valid

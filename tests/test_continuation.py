@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from wetsim.continuation import solve_with_continuation
+from wetsim.numerics.continuation import solve_with_continuation
 
 
 def load(u):

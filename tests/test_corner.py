@@ -1,6 +1,6 @@
 """The solid corner's force budget and its soft limits (docs/theory.md section 4.4).
 
-Truths: the paper's eqs. 5-6 and 8 (coded independently in wetsim.wedge),
+Truths: the paper's eqs. 5-6 and 8 (coded independently in wetsim.physics.wedge),
 Neumann's triangle, the closed-form tilt split of a membrane on a local
 foundation, a membrane on the elastic half-space (a continuum model without
 DFT), and the coupled DFT numerics' own force balance.
@@ -11,13 +11,14 @@ import math
 import numpy as np
 import pytest
 
-from wetsim import corner, geometry, wedge
-from wetsim.continuation import solve_with_continuation
-from wetsim.coupled import CoupledProblem, contact_angles
-from wetsim.elastic import influence_matrix, node_weights
-from wetsim.resolution import PRESETS
-from wetsim.scene import case_from_mapping
-from wetsim.solver import CORNER_DISTANCE, solve_case
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.resolution import PRESETS
+from wetsim.cases.solver import CORNER_DISTANCE, solve_case
+from wetsim.kernels.layer import influence_matrix, node_weights
+from wetsim.numerics import geometry
+from wetsim.numerics.continuation import solve_with_continuation
+from wetsim.physics import corner, wedge
+from wetsim.physics.elastic import ElasticProblem, contact_angles
 
 
 def test_a_chord_that_starts_past_a_bend_has_the_direction_beyond_it():
@@ -122,7 +123,7 @@ def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
 @pytest.fixture(scope="module")
 def vectorial_soft_case():
     """theta_Y = 1.2 on the half-space at softness 1e3 (elastic length ~ 2e3 a)."""
-    problem = CoupledProblem(1.2, 1.0, 1e3, math.inf, PRESETS["default"],
+    problem = ElasticProblem.wedge(1.2, 1.0, 1e3, math.inf, PRESETS["default"],
                              transmission="vectorial")
     solution = solve_with_continuation(problem, 1e3)
     assert solution.converged

@@ -5,11 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from wetsim import wedge
-from wetsim.continuation import solve_near, solve_with_continuation
-from wetsim.coupled import CoupledProblem, contact_angles
-from wetsim.elastic import node_weights
-from wetsim.resolution import PRESETS
+from wetsim.cases.resolution import PRESETS
+from wetsim.kernels.layer import node_weights
+from wetsim.numerics.continuation import solve_near, solve_with_continuation
+from wetsim.physics import wedge
+from wetsim.physics.elastic import ElasticProblem, contact_angles
 
 THETA_Y = 0.96
 COARSE = PRESETS["default"].refined(0.5)
@@ -17,7 +17,7 @@ COARSE = PRESETS["default"].refined(0.5)
 
 def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE,
             horizontal_displacement=False):
-    problem = CoupledProblem(THETA_Y, 1.0, softness, h_over_a, resolution,
+    problem = ElasticProblem.wedge(THETA_Y, 1.0, softness, h_over_a, resolution,
                              transmission=transmission,
                              horizontal_displacement=horizontal_displacement)
     solution = solve_with_continuation(problem, softness)
@@ -25,16 +25,14 @@ def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE,
 
 
 def net_traction(problem, solution):
-    P = problem.surface(solution.u)
-    _, liquid = problem.interface(P).liquid(solution.angles)
-    traction = problem.traction(P, liquid, problem.solid_shape(P).boundary())
-    return node_weights(problem.x) @ traction
+    return node_weights(problem.x) @ problem.traction_at(problem.join(solution.angles,
+                                                                       solution.u))
 
 
 @pytest.mark.parametrize("transmission, horizontal_displacement",
                          [("normal", False), ("vectorial", False), ("normal", True)])
 def test_jacobian_matches_finite_differences(transmission, horizontal_displacement):
-    problem = CoupledProblem(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission,
+    problem = ElasticProblem.wedge(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission,
                              horizontal_displacement=horizontal_displacement)
     rng = np.random.default_rng(2)
     z = problem.rigid_start()
@@ -113,7 +111,7 @@ def test_vectorial_transmission_deforms_less_than_normal():
                                                               (2.0, 0.5, "normal")])
 def test_hard_cases_stay_stable(theta_Y, gamma_SV, transmission):
     """Wetting and non-wetting liquids on a thin, very soft layer: converged and ordered."""
-    problem = CoupledProblem(theta_Y, gamma_SV, 100.0, 100.0, COARSE, transmission=transmission)
+    problem = ElasticProblem.wedge(theta_Y, gamma_SV, 100.0, 100.0, COARSE, transmission=transmission)
     solution = solve_with_continuation(problem, 100.0)
     theta_L, theta_S, _, _ = contact_angles(problem, solution, 1.0)
     assert solution.converged and solution.residual < 1e-10

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from wetsim import domain as dm
-from wetsim import potentials as pt
+from wetsim.kernels import domain as dm
+from wetsim.kernels import potentials as pt
 
 WHOLE_PLANE = 16.0 / 3.0
 

@@ -9,15 +9,17 @@ import math
 import numpy as np
 import pytest
 
-from wetsim import geometry
-from wetsim.continuation import solve_with_continuation
-from wetsim.coupled import CoupledProblem
-from wetsim.drop import DropProblem, ElasticDropProblem
-from wetsim.interface import LiquidInterface, SolidShape
-from wetsim.resolution import PRESETS
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
-from wetsim.validation import ParameterError
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.resolution import PRESETS
+from wetsim.cases.solver import solve_case, solver_name
+from wetsim.cases.validation import ParameterError
+from wetsim.numerics import geometry
+from wetsim.numerics.continuation import solve_with_continuation
+from wetsim.physics.drop import DropProblem
+from wetsim.physics.elastic import ElasticProblem
+from wetsim.physics.elastic_drop import angles_at, cap_solution, elastic_drop, solid_force
+from wetsim.physics.interface import SolidShape
+from wetsim.physics.rigid_wedge import RigidWedgeProblem
 
 THETA_Y = 0.96
 
@@ -57,7 +59,7 @@ def test_a_large_drop_has_the_wedges_angles_at_the_line(drops):
     """At R = 1e4 a the drop's first segment and its chord of a are those of the
     semi-infinite interface on a flat rigid solid at the same resolution, to 1e-3."""
     problem, solution = drops[1e4]
-    wedge = LiquidInterface(THETA_Y, SolidShape.wedge(math.pi), PRESETS["default"])
+    wedge = RigidWedgeProblem(THETA_Y, SolidShape.wedge(math.pi), PRESETS["default"])
     interface = wedge.solve(wedge.straight(THETA_Y))
     at_a = math.pi - geometry.chord_angle(interface.lv, interface.lv_direction, 1.0)
     assert problem.local_angle(solution, 1.0) == pytest.approx(at_a, abs=1e-3)
@@ -105,7 +107,7 @@ def drop_case(**changes):
 
 def test_case_file_of_a_drop():
     result = solve_case(case_from_mapping(drop_case()))
-    assert result.converged and result.case.solver == "dft_drop"
+    assert result.converged and solver_name(result.case) == "dft_drop"
     values = result.values
     assert abs(values["theta_macro"] - THETA_Y) < 1e-3
     for name in ("theta_macro", "theta_L", "laplace_pressure"):
@@ -137,40 +139,40 @@ def test_bad_drops_are_refused_naming_the_key(changes, message):
 
 def solved_study(cases, name, folder):
     """The dataset of a study whose ``cases`` are solved and written to ``folder``."""
-    from wetsim import io
+    from wetsim.io import netcdf
 
     paths = []
     for case_id, case in cases.items():
         paths.append(folder / f"{case_id}.nc")
-        io.write_case(solve_case(case), paths[-1])
-    io.write_study(paths, name, folder / f"{name}.nc")
-    return io.open_study(folder / f"{name}.nc")
+        netcdf.write_case(solve_case(case), paths[-1])
+    netcdf.write_study(paths, name, folder / f"{name}.nc")
+    return netcdf.open_study(folder / f"{name}.nc")
 
 
 def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
     """The study's half-widths become the half_width coordinate of its dataset, and the
     drops table reads every case from it."""
-    from wetsim import captions, tables
-    from wetsim.study import expand_study
+    from wetsim.outputs import drops
+    from wetsim.studies.grid import expand_study
 
     cases = expand_study("drops", {"models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.0],
                                    "resolution": "fast", "substrate": {"kind": "rigid"},
                                    "drop": {"half_width": [100, 1000]}})
     dataset = solved_study(cases, "drops", tmp_path)
     assert list(dataset.half_width.values) == [100.0, 1000.0]
-    columns, rows = tables.drops([dataset])
+    columns, rows = drops.table([dataset])
     assert [row["half_width"] for row in rows] == [100.0, 1000.0]
     for row in rows:
         assert row["converged"] == 1
         assert abs(row["delta_theta_macro"]) < 1e-3 and abs(row["laplace_law"]) < 1e-3
         assert abs(row["f_z"]) < 1e-3
-    assert "2 of 2 drops converged" in captions.drops_table((columns, rows), ["drops"])
+    assert "2 of 2 drops converged" in drops.table_caption((columns, rows), ["drops"])
 
 
 @functools.cache
-def elastic_drop(R, softness, preset="fast", h_over_a=1e4):
+def solved_elastic_drop(R, softness, preset="fast", h_over_a=1e4):
     """A converged drop on the layer, solved once per module run (two tests share one)."""
-    problem = ElasticDropProblem(THETA_Y, 1.0, R, softness, h_over_a, PRESETS[preset])
+    problem = elastic_drop(THETA_Y, 1.0, R, softness, h_over_a, PRESETS[preset])
     solution = solve_with_continuation(problem, softness)
     assert solution.converged
     return problem, solution
@@ -179,7 +181,7 @@ def elastic_drop(R, softness, preset="fast", h_over_a=1e4):
 def test_elastic_drop_jacobian_is_exact():
     """Against central differences at a perturbed state: the cap, the folded solid, the
     pressure on the wet surface."""
-    problem = ElasticDropProblem(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
+    problem = elastic_drop(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
     na, ns = problem.n_angles, problem.n_solid
     z = problem.rigid_start() + 1e-4 * np.sin(np.arange(na + 2 * ns))
     # every other cap direction and u_z (a stride of 2 meets every colour of the three-node
@@ -191,12 +193,12 @@ def test_elastic_drop_jacobian_is_exact():
 
 def test_a_stiff_layer_gives_the_rigid_drop():
     """Softness 1e-3: the elastic drop's angles are the rigid drop's (the ridge is 1e-3 a)."""
-    problem, solution = elastic_drop(100.0, 1e-3)
+    problem, solution = solved_elastic_drop(100.0, 1e-3)
     rigid = DropProblem(THETA_Y, 1.0, 100.0, PRESETS["fast"])
     rigid_solution = rigid.solve()
-    cap = problem.cap_solution(solution)
-    assert problem.drop.macro(cap)[0] == pytest.approx(rigid.macro(rigid_solution)[0], abs=1e-4)
-    assert problem.angles_at(solution, 1.0)[0] == pytest.approx(
+    cap = cap_solution(problem, solution)
+    assert problem.liquid.drop.macro(cap)[0] == pytest.approx(rigid.macro(rigid_solution)[0], abs=1e-4)
+    assert angles_at(problem, solution, 1.0)[0] == pytest.approx(
         rigid.local_angle(rigid_solution, 1.0), abs=2e-3)
 
 
@@ -208,16 +210,16 @@ def test_an_elastic_drop_pulls_the_solid_with_no_net_force(R, softness):
     1e-3 gamma; the vertex deficit (D16) and the drop's DFT window bring it below 3e-4
     (without them -2e-3 at R = 100 a, softness 1, and -0.13 at softness 100).  Softness
     1e4 on a small drop (|du/dx| = 4) is the hardest case of the study's grid."""
-    problem, solution = elastic_drop(R, softness)
-    assert abs(problem.solid_force(solution)[1]) < 5e-4
+    problem, solution = solved_elastic_drop(R, softness)
+    assert abs(solid_force(problem, solution)[1]) < 5e-4
 
 
 def test_a_large_drop_has_the_wedges_angles_at_the_line_at_the_same_softness():
     """R = 1e4 a at softness 1: the angles on chords of a (liquid and solid) are those of
     the semi-infinite wedge on the same layer, within 5e-3 (issue 14)."""
-    problem, solution = elastic_drop(1e4, 1.0)
-    drop_L, drop_S = problem.angles_at(solution, 1.0)[:2]
-    wedge = CoupledProblem(THETA_Y, 1.0, 1.0, 1e4, PRESETS["fast"])
+    problem, solution = solved_elastic_drop(1e4, 1.0)
+    drop_L, drop_S = angles_at(problem, solution, 1.0)[:2]
+    wedge = ElasticProblem.wedge(THETA_Y, 1.0, 1.0, 1e4, PRESETS["fast"])
     wedge_solution = solve_with_continuation(wedge, 1.0)
     f = wedge.fields(wedge.join(wedge_solution.angles, wedge_solution.u))
     P = f.P
@@ -231,7 +233,7 @@ def test_a_large_drop_has_the_wedges_angles_at_the_line_at_the_same_softness():
 def test_case_file_of_an_elastic_drop():
     result = solve_case(case_from_mapping(drop_case(
         substrate={"kind": "elastic", "softness": 1.0, "h_over_a": 1e4})))
-    assert result.converged and result.case.solver == "dft_drop"
+    assert result.converged and solver_name(result.case) == "dft_elastic_drop"
     values = result.values
     assert values["ridge_height"] > 0 and values["dimple_depth"] > 0
     assert values["theta_macro"] < THETA_Y            # the soft solid lowers the cap's angle
@@ -241,7 +243,7 @@ def test_case_file_of_an_elastic_drop():
 
 
 def test_half_way_interpolates_in_log_softness():
-    from wetsim.tables import half_way
+    from wetsim.outputs.double_transition import half_way
 
     softness = np.array([1.0, 10.0, 100.0])
     assert half_way(softness, np.array([0.0, 1.0, 3.0]), 2.0) == pytest.approx(10 ** 1.5)
@@ -253,8 +255,8 @@ def test_the_double_transition_study_draws_and_tabulates(tmp_path):
     moves half-way to Neumann's near gamma/(E a) ~ 4, the apparent angle half-way to the
     lens's near gamma/(E R) ~ 0.5; the net force on the solid stays below 1e-3 gamma; the
     figure is drawn."""
-    from wetsim import captions, plotting, tables
-    from wetsim.study import expand_study
+    from wetsim.outputs import double_transition
+    from wetsim.studies.grid import expand_study
 
     cases = expand_study("double_transition", {
         "models": ["dft"], "theta_Y": [THETA_Y], "gamma_SV": [1.0], "resolution": "fast",
@@ -262,12 +264,12 @@ def test_the_double_transition_study_draws_and_tabulates(tmp_path):
         "substrate": {"kind": "elastic", "softness": [0.01, 1.0, 10.0, 100.0],
                       "h_over_a": [1e4], "transmission": ["normal"]}})
     dataset = solved_study(cases, "double_transition", tmp_path)
-    (row,) = tables.double_transition([dataset])[1]
+    (row,) = double_transition.table([dataset])[1]
     assert row["converged"] == 4
     assert 1.0 < row["micro_half_softness"] < 10.0
     assert 0.1 < row["macro_half_softness_over_R"] < 1.0
     assert row["max_abs_f_z"] < 1e-3          # the check of issue 14, in the pipeline's table
     png = tmp_path / "double_transition.png"
-    plotting.double_transition([dataset], [], [png])
+    double_transition.draw([dataset], [], [png])
     assert png.stat().st_size > 10_000
-    assert "half-way at gamma/(E a)" in captions.double_transition([dataset])
+    assert "half-way at gamma/(E a)" in double_transition.figure_caption([dataset])

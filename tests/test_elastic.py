@@ -1,4 +1,4 @@
-"""Tests of wetsim.elastic: the layer kernel, its real-space Green's functions
+"""Tests of wetsim.kernels.layer: the layer kernel, its real-space Green's functions
 and the influence matrix, against truths derived independently (boundary-value
 problem, Flamant, incompressibility, reciprocity, parity, scipy quadrature)."""
 
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy import integrate, optimize, special
 
-from wetsim import elastic as el
+from wetsim.kernels import layer as el
 
 FLAMANT = 3.0 / (2.0 * math.pi)
 MU = 1.0 / 3.0  # E = 1

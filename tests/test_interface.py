@@ -5,17 +5,18 @@ import math
 import numpy as np
 import pytest
 
-from wetsim import wedge
-from wetsim.interface import LiquidInterface, SolidShape
-from wetsim.resolution import PRESETS, Resolution
-from wetsim.stress import normal_stress, surface_force
+from wetsim.cases.resolution import PRESETS, Resolution
+from wetsim.physics import wedge
+from wetsim.physics.interface import SolidShape
+from wetsim.physics.rigid_wedge import RigidWedgeProblem
+from wetsim.physics.stress import normal_stress, surface_force
 
 FLAT = math.pi
 
 
 def solve(theta_Y, theta_S=FLAT, resolution=PRESETS["default"]):
     solid = SolidShape.wedge(theta_S)
-    problem = LiquidInterface(theta_Y, solid, resolution)
+    problem = RigidWedgeProblem(theta_Y, solid, resolution)
     solution = problem.solve(problem.straight(float(wedge.liquid_angle(theta_S, theta_Y))))
     theta_L = (solid.wet_angle() - solution.far_angle) % (2 * math.pi)
     return solid, solution, theta_L
@@ -88,7 +89,7 @@ def test_rigid_wedge_departs_from_eq3_beyond_the_discretisation_error():
 
 
 def test_jacobian_matches_finite_differences():
-    problem = LiquidInterface(0.96, SolidShape.wedge(2.6), PRESETS["default"].refined(0.5))
+    problem = RigidWedgeProblem(0.96, SolidShape.wedge(2.6), PRESETS["default"].refined(0.5))
     rng = np.random.default_rng(1)
     angles = problem.straight(1.2) + 0.05 * rng.standard_normal(len(problem.steps) + 1)
     jac = problem.jacobian(angles)
@@ -144,7 +145,7 @@ def test_nodes_follow_the_resolution():
 
 def test_newton_keeps_the_last_finite_state():
     """A residual that turns NaN along the step is backtracked, never accepted."""
-    from wetsim.newton import newton
+    from wetsim.numerics.newton import newton
 
     def residual(z):
         return np.array([np.nan if z[0] > 1.5 else z[0] ** 2 - 2.0])
@@ -168,7 +169,7 @@ def test_newton_keeps_the_last_finite_state():
 ])
 def test_newton_says_why_it_stopped(jacobian, deadline, stop):
     """Each way Newton can fail on x^2 = 2 is named (the status of a failed case)."""
-    from wetsim.newton import newton
+    from wetsim.numerics.newton import newton
 
     result = newton(lambda z: z ** 2 - 2.0, jacobian, [1.0], 1e-12, 8, (1, 1e-3),
                     deadline=deadline)
@@ -178,7 +179,7 @@ def test_newton_says_why_it_stopped(jacobian, deadline, stop):
 def test_free_interface_chain_rule_matches_finite_differences():
     """FreeInterface.angle_derivatives: derivatives with respect to the nodes 1..N become
     derivatives with respect to the segment angles and the origin (docs/theory.md 2.4)."""
-    from wetsim.interface import FreeInterface
+    from wetsim.physics.interface import FreeInterface
 
     rng = np.random.default_rng(5)
     free = FreeInterface(rng.uniform(0.05, 0.5, 12))

@@ -6,18 +6,18 @@ import math
 
 import numpy as np
 import pytest
-
 from pipeline import copy_pipeline, snakemake
-from wetsim import wedge
-from wetsim.domain import Boundary, domain_integral
-from wetsim.geometry import direction
-from wetsim.lens import LensProblem
-from wetsim.potentials import beta as liquid_solid_ratio
-from wetsim.resolution import PRESETS
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
-from wetsim.stress import stress_equation
-from wetsim.validation import ParameterError
+
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.resolution import PRESETS
+from wetsim.cases.solver import solve_case, solver_name
+from wetsim.cases.validation import ParameterError
+from wetsim.kernels.domain import Boundary, domain_integral
+from wetsim.kernels.potentials import beta as liquid_solid_ratio
+from wetsim.numerics.geometry import direction
+from wetsim.physics import wedge
+from wetsim.physics.lens import LensProblem
+from wetsim.physics.stress import stress_equation
 
 THETA_Y = 0.96
 #: gamma_SV > (1 + cos theta_Y)/2 = 0.787 has a Neumann triangle; 1 is the symmetric lens.
@@ -25,7 +25,7 @@ TENSIONS = (0.9, 1.5, 3.0)
 
 
 def value(equation, boundaries, points):
-    """The left-hand side of an :class:`wetsim.assembly.Equation` at ``points``."""
+    """The left-hand side of an :class:`wetsim.numerics.assembly.Equation` at ``points``."""
     return equation.constant + sum(c * domain_integral(boundaries[name], points)
                                    for name, c in equation.coefficients)
 
@@ -155,7 +155,7 @@ def test_coupled_normal_solver_approaches_the_lens_as_softness_grows(lenses):
 
 def test_case_file_values_of_a_lens():
     result = solve_case(case_from_mapping({**lens_case(), "gamma_SV": 3.0}))
-    assert result.converged and result.case.solver == "dft_lens"
+    assert result.converged and solver_name(result.case) == "dft_lens"
     values = result.values
     assert (values["theta_L_far"], values["theta_S_far"]) == pytest.approx(
         wedge.neumann_angles(THETA_Y, 3.0), abs=1e-3)

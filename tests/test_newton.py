@@ -1,9 +1,9 @@
-"""Newton's method with Broyden-updated LU factors (wetsim.newton)."""
+"""Newton's method with Broyden-updated LU factors (wetsim.numerics.newton)."""
 
 import numpy as np
 from scipy.linalg import lu_factor
 
-from wetsim.newton import BroydenInverse, newton
+from wetsim.numerics.newton import BroydenInverse, newton
 
 
 def explicit(inverse, n):

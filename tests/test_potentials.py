@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from wetsim import potentials as pt
+from wetsim.kernels import potentials as pt
 
 
 @pytest.fixture(autouse=True)

@@ -14,22 +14,28 @@ import subprocess
 import sys
 from pathlib import Path
 
+import netCDF4
+import numba
 import numpy as np
 import pytest
 import scipy
 import xarray as xr
 import yaml
 
-import numba
-import netCDF4
 import wetsim
-from wetsim import io, provenance
-from wetsim.cli import StepPrinter
-from wetsim.continuation import ContinuationStep
-from wetsim.provenance import (SOLVER_ENTRIES, code_hash, imported_modules, solver_modules,
-                               source_hash)
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
+from wetsim import outputs
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.solver import SOLVERS, solve_case
+from wetsim.cli.main import StepPrinter
+from wetsim.io import netcdf, provenance
+from wetsim.io.provenance import (
+    code_hash,
+    imported_modules,
+    module_path,
+    solver_modules,
+    source_hash,
+)
+from wetsim.numerics.continuation import ContinuationStep
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,8 +55,8 @@ def git(*args):
 @pytest.fixture(scope="module")
 def analytic_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("provenance") / "case.nc"
-    io.write_case(solve_case(case_from_mapping(ANALYTIC)), path)
-    return io.open_case(path)
+    netcdf.write_case(solve_case(case_from_mapping(ANALYTIC)), path)
+    return netcdf.open_case(path)
 
 
 def test_a_case_file_records_the_versions_it_was_made_with(analytic_file):
@@ -81,8 +87,8 @@ def test_a_study_dataset_records_the_commits_of_its_cases(tmp_path):
         case = case_from_mapping({**ANALYTIC, "substrate": {**ANALYTIC["substrate"],
                                                              "softness": softness}})
         paths.append(tmp_path / f"{softness}.nc")
-        io.write_case(solve_case(case), paths[-1])
-    ds = io.combine_cases(paths, "two")
+        netcdf.write_case(solve_case(case), paths[-1])
+    ds = netcdf.combine_cases(paths, "two")
     commit = provenance.git_state()[0] or "none: not run from a git checkout"
     dirty = "+dirty" if provenance.git_state()[1] == "true" else ""
     assert ds.attrs["case_git_commits"] == commit + dirty
@@ -93,10 +99,10 @@ def solve_in_a_new_process(mapping, folder, name):
     """``wetsim solve`` of ``mapping`` in a process of its own; the case file, opened."""
     case_file, output = folder / f"{name}.yaml", folder / f"{name}.nc"
     case_file.write_text(yaml.safe_dump(mapping))
-    proc = subprocess.run([sys.executable, "-m", "wetsim.cli", "solve", str(case_file), "-o",
+    proc = subprocess.run([sys.executable, "-m", "wetsim.cli.main", "solve", str(case_file), "-o",
                            str(output)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    return proc, io.open_case(output)
+    return proc, netcdf.open_case(output)
 
 
 @pytest.fixture(scope="module")
@@ -155,8 +161,8 @@ def test_in_a_terminal_the_steps_redraw_one_bar_per_continuation():
 
 def test_every_module_the_solvers_import_is_in_some_code_hash():
     """No numerical module escapes the hashes (scene and validation define cases only)."""
-    hashed = set().union(*(solver_modules(solver) for solver in SOLVER_ENTRIES))
-    assert imported_modules("solver") - hashed <= {"scene"}
+    hashed = set().union(*(solver_modules(solver) for solver in SOLVERS))
+    assert imported_modules("wetsim.cases.solver") - hashed <= {"wetsim.cases.case"}
 
 
 @pytest.fixture()
@@ -167,35 +173,50 @@ def package_copy(tmp_path):
 
 
 @pytest.mark.parametrize("module, changed", [
-    ("elastic", {"dft_coupled", "dft_drop"}),
-    ("interface", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
-    ("assembly", {"dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
-    ("lens", {"dft_lens"}),
-    ("drop", {"dft_drop"}),
-    ("wedge", {"analytic", "dft_lens"}),
-    ("solver", {"analytic", "dft_rigid", "dft_coupled", "dft_lens", "dft_drop"}),
-    ("plotting", set()),
-    ("scenes", set()),
+    ("wetsim.kernels.layer", {"dft_elastic", "dft_elastic_drop"}),
+    ("wetsim.physics.interface", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
+                                  "dft_elastic_drop"}),
+    ("wetsim.numerics.assembly", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
+                                  "dft_elastic_drop"}),
+    ("wetsim.physics.lens", {"dft_lens"}),
+    ("wetsim.physics.drop", {"dft_drop", "dft_elastic_drop"}),
+    ("wetsim.physics.wedge", {"analytic", "dft_lens"}),
+    ("wetsim.cases.solver", set(SOLVERS)),
+    ("wetsim.outputs.common", set()),
+    ("wetsim.studies.scenes", set()),
 ])
 def test_a_change_of_code_changes_the_hash_of_the_solvers_that_run_it(package_copy, module,
                                                                         changed):
-    before = {solver: code_hash.__wrapped__(solver, package_copy) for solver in SOLVER_ENTRIES}
-    with open(package_copy / f"{module}.py", "a") as handle:
+    before = {solver: code_hash.__wrapped__(solver, package_copy) for solver in SOLVERS}
+    with open(module_path(module, package_copy), "a") as handle:
         handle.write("\n# a change\n")
-    after = {solver: code_hash.__wrapped__(solver, package_copy) for solver in SOLVER_ENTRIES}
-    assert {solver for solver in SOLVER_ENTRIES if before[solver] != after[solver]} == changed
+    after = {solver: code_hash.__wrapped__(solver, package_copy) for solver in SOLVERS}
+    assert {solver for solver in SOLVERS if before[solver] != after[solver]} == changed
+
+
+#: Every figure and table the pipeline draws, by the name of its output module.
+OUTPUTS = sorted({*outputs.names("figure"), *outputs.names("table"), "accuracy_cost"})
+FIGURES = {*outputs.names("figure"), "accuracy_cost"}
 
 
 @pytest.mark.parametrize("module, redrawn", [
-    ("plotting", {"figure"}), ("tables", {"figure", "table"}),  # captions draw on tables
-    ("captions", {"figure", "table"}),
-    ("elastic", set()),
+    ("wetsim.outputs.drops", {"drops"}),
+    ("wetsim.outputs.fig2_liquid_vs_solid_angle", {"fig2_liquid_vs_solid_angle"}),
+    ("wetsim.outputs.limits", {"limits", "fig4_angles_vs_softness"}),  # its caption quotes it
+    ("wetsim.outputs.cases", {"cases", "hard_cases"}),      # the same table of other studies
+    ("wetsim.outputs.style", FIGURES),
+    ("wetsim.outputs.common", set(OUTPUTS)),
+    ("wetsim.physics.elastic", set()),
+    ("wetsim.kernels.layer", set()),
 ])
 def test_a_change_of_drawing_code_redraws_the_figures_or_tables(package_copy, module, redrawn):
-    """The figure and table rules' rerun trigger (wetsim.provenance.source_hash)."""
-    entries = {"figure": ("plotting", "captions"), "table": ("tables", "captions")}
-    before = {kind: source_hash(names, package_copy) for kind, names in entries.items()}
-    with open(package_copy / f"{module}.py", "a") as handle:
+    """The rerun trigger of a figure or table rule (workflow/rules/common.smk, drawing_code):
+    the source hash of its own output module and of what that imports."""
+    def hashes():
+        return {name: source_hash((f"wetsim.outputs.{name}",), package_copy) for name in OUTPUTS}
+
+    before = hashes()
+    with open(module_path(module, package_copy), "a") as handle:
         handle.write("\n# a change\n")
-    after = {kind: source_hash(names, package_copy) for kind, names in entries.items()}
-    assert {kind for kind in entries if before[kind] != after[kind]} == redrawn
+    after = hashes()
+    assert {name for name in OUTPUTS if before[name] != after[name]} == redrawn

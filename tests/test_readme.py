@@ -10,3 +10,18 @@ def test_ci_runs_the_readme_test_command():
     commands = [line.strip() for line in readme[:20] if line.startswith("    python3 -m venv")]
     assert len(commands) == 2 and "snakemake --cores 2" in commands[0]
     assert commands[1] in ROOT.joinpath(".ci", "run").read_text().splitlines()
+
+
+def test_both_commands_install_the_tested_versions():
+    """The README's two commands install with constraints.txt, which pins every package the
+    test extras bring (the versions CI tested), each exactly."""
+    readme = ROOT.joinpath("README.md").read_text().splitlines()
+    commands = [line for line in readme[:20] if line.startswith("    python3 -m venv")]
+    assert all("pip install -c constraints.txt " in command for command in commands)
+    pins = [line for line in ROOT.joinpath("constraints.txt").read_text().splitlines()
+            if line and not line.startswith("#")]
+    names = {line.split("==")[0].lower().replace("_", "-") for line in pins}
+    assert all("==" in line for line in pins)
+    assert {"numpy", "scipy", "numba", "xarray", "netcdf4", "snakemake", "pytest",
+            "mkdocs-material", "import-linter"} <= names
+    assert "wetsim" not in names

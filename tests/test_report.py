@@ -14,9 +14,11 @@ import re
 
 import numpy as np
 import pytest
-
 from pipeline import copy_pipeline, snakemake
-from wetsim import io, wedge
+
+from wetsim.io import netcdf
+from wetsim.io.flags import status_names
+from wetsim.physics import wedge
 
 THETA_Y = 0.96
 
@@ -46,7 +48,7 @@ TINY = {
                 "fig1c_saturation": {"studies": ["fig4_dft"]},
                 "fig2_liquid_vs_solid_angle": {"studies": ["fig2", "fig4_dft"]},
                 "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]}},
-    "tables": {"stress": {"studies": ["hard", "fig4_dft"]},
+    "tables": {"hard_cases": {"studies": ["hard", "fig4_dft"]},
                "limits": {"studies": ["fig4", "fig4_dft"]},
                "fig2_dft_vs_eq3": {"studies": ["fig2"]},
                "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]},
@@ -93,7 +95,7 @@ def measured(pattern, text):
 
 
 def study(report, name):
-    return io.open_study(report[0] / "results" / "datasets" / f"{name}.nc")
+    return netcdf.open_study(report[0] / "results" / "datasets" / f"{name}.nc")
 
 
 def eq3(theta_S, theta_Y):
@@ -200,7 +202,7 @@ def test_fig4_and_limits_captions_measure_the_distance_to_the_limits(report):
 
 def test_fig1_captions_give_each_panel_and_the_saturation(report):
     work = report[0]
-    case = io.open_case(next((work / "results" / "cases").glob("dft*elastic*_s0.1_*.nc")))
+    case = netcdf.open_case(next((work / "results" / "cases").glob("dft*elastic*_s0.1_*.nc")))
     theta_L, theta_S, ridge = measured(
         rf"theta_L = {NUMBER} rad, theta_S = {NUMBER} rad, ridge height {NUMBER} a",
         caption(report, "results/figures/fig1_profiles.png"))
@@ -215,10 +217,10 @@ def test_fig1_captions_give_each_panel_and_the_saturation(report):
                         text)[0] == pytest.approx(difference, rel=5e-3)
 
 
-def test_stress_caption_counts_the_cases_and_names_the_failed_one(report):
-    statuses = [s for name in TINY["tables"]["stress"]["studies"]
-                for s in io.status_name(study(report, name)).ravel()]
-    text = caption(report, "results/tables/stress.html")
+def test_hard_cases_caption_counts_the_cases_and_names_the_failed_one(report):
+    statuses = [s for name in TINY["tables"]["hard_cases"]["studies"]
+                for s in status_names(study(report, name)).ravel()]
+    text = caption(report, "results/tables/hard_cases.html")
     converged, total = measured(r"(\d+) of (\d+) cases converged", text)
     assert (converged, total) == (statuses.count("converged"), len(statuses)) == (1, 2)
     assert "failed: dft, none, theta_Y = 0.96, gamma_SV = 1, softness = 0, h/a = inf " \

@@ -10,12 +10,12 @@ import pytest
 import yaml
 from snakemake.utils import validate
 
-from wetsim.cli import main
-from wetsim.resolution import PRESET_TARGETS
-from wetsim.scene import ParameterError
-from wetsim.scenes import load_scene, merge_plans, scene_figures, scene_studies
-from wetsim.study import expand_study
-from wetsim.wedge import FLAMANT_K
+from wetsim.cases.case import ParameterError
+from wetsim.cases.resolution import PRESET_TARGETS
+from wetsim.cli.main import main
+from wetsim.physics.wedge import FLAMANT_K
+from wetsim.studies.grid import expand_study
+from wetsim.studies.scenes import load_scene, merge_plans, scene_figures, scene_studies
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = sorted((ROOT / "config" / "scenes").glob("*.yaml"))

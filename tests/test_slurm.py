@@ -22,7 +22,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-
 from pipeline import SNAKEMAKE, copy_pipeline
 
 TIMEOUT = 1500  # s for one run; CI has 90 minutes for everything

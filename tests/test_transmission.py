@@ -9,13 +9,20 @@ import math
 import numpy as np
 import pytest
 
-from wetsim.domain import Boundary, domain_gradient
-from wetsim.interface import LiquidInterface, SolidShape
-from wetsim.potentials import beta, half_plane
-from wetsim.resolution import PRESETS, Resolution
-from wetsim.stress import normal_stress, surface_force
-from wetsim.transmission import (DEPTH_NODES, DEPTH_WEIGHTS, depth_integral, laplace_stress,
-                                 surface_frames, vectorial_traction)
+from wetsim.cases.resolution import PRESETS, Resolution
+from wetsim.kernels.domain import Boundary, domain_gradient
+from wetsim.kernels.potentials import beta, half_plane
+from wetsim.physics.interface import SolidShape
+from wetsim.physics.rigid_wedge import RigidWedgeProblem
+from wetsim.physics.stress import normal_stress, surface_force
+from wetsim.physics.transmission import (
+    DEPTH_NODES,
+    DEPTH_WEIGHTS,
+    depth_integral,
+    laplace_stress,
+    surface_frames,
+    vectorial_traction,
+)
 
 UPPER_HALF_PLANE = Boundary(np.zeros((1, 2)), np.array([-1.0, 0.0]), np.array([1.0, 0.0]))
 #: Liquid quadrant {x < 0, z > 0}: wet solid surface x < 0, liquid-vapour interface up the z axis.
@@ -84,7 +91,7 @@ def test_depth_integral_next_to_a_liquid_quadrant():
 def flat_equilibrium(theta_Y):
     """Flat rigid solid and the boundary of the equilibrium liquid on it (default resolution)."""
     solid = SolidShape.wedge(math.pi)
-    problem = LiquidInterface(theta_Y, solid, PRESETS["default"])
+    problem = RigidWedgeProblem(theta_Y, solid, PRESETS["default"])
     solution = problem.solve(problem.straight(theta_Y))
     assert solution.converged
     return solid, solid.liquid_boundary(solution.lv, solution.lv_direction)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq, fsolve
 
-from wetsim import wedge
+from wetsim.physics import wedge
 
 THETA_Y = [0.3, 0.96, 1.57, 2.4, 2.9]
 SOFT = math.inf

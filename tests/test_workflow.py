@@ -14,10 +14,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
 from pipeline import copy_pipeline
 from pipeline import snakemake as run_snakemake
-from wetsim import io, wedge
+
+from wetsim.io import netcdf
+from wetsim.physics import wedge
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -54,7 +55,7 @@ TINY = {
                "fig2_dft_vs_eq3": {"studies": ["fig2"]},
                "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]},
                "saturation": {"studies": ["fig4_dft"]},
-               "stress": {"studies": ["hard"]}},
+               "hard_cases": {"studies": ["hard"]}},
 }
 
 
@@ -83,7 +84,7 @@ def workdir(tmp_path_factory):
 
 
 def test_dataset_holds_every_case_on_the_swept_dimensions(workdir):
-    ds = io.open_study(workdir / "results" / "datasets" / "fig4.nc")
+    ds = netcdf.open_study(workdir / "results" / "datasets" / "fig4.nc")
     assert ds.sizes["softness"] == 3 and ds.sizes["transmission"] == 2
     assert list(ds.softness.values) == pytest.approx([1e-2, 10 ** 0.5, 1e3])
     assert set(ds.transmission.values) == {"normal", "vectorial"}
@@ -97,7 +98,7 @@ def test_dataset_holds_every_case_on_the_swept_dimensions(workdir):
 
 
 def test_study_with_two_models_marks_what_a_model_does_not_define(workdir):
-    ds = io.open_study(workdir / "results" / "datasets" / "fig2.nc")
+    ds = netcdf.open_study(workdir / "results" / "datasets" / "fig2.nc")
     assert set(ds.model.values) == {"analytic", "dft"}
     assert "not defined for model analytic" in ds.theta_micro.attrs["comment"]
     assert np.isfinite(ds.theta_micro.sel(model="dft")).all()
@@ -105,7 +106,7 @@ def test_study_with_two_models_marks_what_a_model_does_not_define(workdir):
 
 
 def test_coupled_cases_carry_the_solid_and_the_fitted_closure(workdir):
-    case = io.open_case(next((workdir / "results" / "cases").glob("dft*elastic*_s3_*.nc")))
+    case = netcdf.open_case(next((workdir / "results" / "cases").glob("dft*elastic*_s3_*.nc")))
     assert int(case.converged.squeeze()) == 1
     for name in ("u_x", "u_z", "t_x", "t_z", "x_solid"):
         assert case[name].dims == ("solid",) and "units" in case[name].attrs
@@ -133,7 +134,7 @@ def test_saturation_table_compares_the_solid_angle_at_a_and_at_h(workdir):
 
 
 def test_case_file_follows_the_contract(workdir):
-    case = io.open_case(next((workdir / "results" / "cases").glob("analytic*rigid_tS2.5.nc")))
+    case = netcdf.open_case(next((workdir / "results" / "cases").glob("analytic*rigid_tS2.5.nc")))
     for coord in ("theta_Y", "gamma_SV", "softness", "h_over_a", "transmission", "model"):
         assert case.sizes[coord] == 1
     assert float(case.theta_L.squeeze()) == pytest.approx(float(wedge.liquid_angle(2.5, 0.96)),
@@ -204,10 +205,10 @@ def test_every_case_job_records_its_time_and_memory(workdir):
 
 
 def test_a_case_out_of_time_is_a_file_and_a_row_not_a_stopped_study(workdir):
-    rows = read_csv(workdir / "results" / "tables" / "stress.csv")
+    rows = read_csv(workdir / "results" / "tables" / "hard_cases.csv")
     status = {r["model"]: r["status"] for r in rows}
     assert status == {"analytic": "converged", "dft": "time_limit"}
-    ds = io.open_study(workdir / "results" / "datasets" / "hard.nc")
+    ds = netcdf.open_study(workdir / "results" / "datasets" / "hard.nc")
     assert "not solved where converged = 0" in ds.theta_L.attrs["comment"]
     assert np.isnan(ds.theta_L.sel(model="dft")).all()
     assert np.isfinite(ds.theta_L.sel(model="analytic")).all()
@@ -218,13 +219,14 @@ def test_second_run_does_nothing(workdir):
 
 
 def test_a_change_of_solver_code_reruns_only_the_cases_of_that_solver(workdir, tmp_path):
-    """With elastic.py changed (a copy of the package first on the path), only coupled cases."""
+    """With the layer's kernels changed (a copy of the package first on the path), only the
+    elastic cases."""
     shutil.copytree(ROOT / "src" / "wetsim", tmp_path / "wetsim",
                     ignore=shutil.ignore_patterns("__pycache__"))
-    with open(tmp_path / "wetsim" / "elastic.py", "a") as handle:
+    with open(tmp_path / "wetsim" / "kernels" / "layer.py", "a") as handle:
         handle.write("\n# a change of the elastic layer's code\n")
     jobs = planned_jobs(workdir, env={**os.environ, "PYTHONPATH": str(tmp_path)})
-    cases = [io.open_case(path) for path in (workdir / "results" / "cases").glob("*.nc")]
+    cases = [netcdf.open_case(path) for path in (workdir / "results" / "cases").glob("*.nc")]
     coupled = [case.attrs["case_id"] for case in cases
                if case.transmission.values[0] != "none" and case.model.values[0] == "dft"]
     assert len(coupled) == 3 and jobs.get("solve_case") == 3
@@ -252,6 +254,85 @@ def test_bad_config_stops_the_run_naming_the_key(tmp_path):
     assert "studies.fig4" in proc.stderr + proc.stdout
     assert "softness" in proc.stderr + proc.stdout
     assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.parametrize("kind, name", [
+    ("figures", "fig5_no_such_figure"),
+    ("tables", "fig1_profiles"),        # a figure is no table
+    ("figures", "common"),              # a helper of the outputs is no output
+])
+def test_an_unknown_output_stops_the_run_naming_the_key_and_the_outputs(tmp_path, kind, name):
+    bad = yaml.safe_load(yaml.safe_dump(TINY))
+    bad[kind][name] = {"studies": ["fig4"]}
+    copy_pipeline(tmp_path, bad)
+    proc = snakemake(tmp_path, "--dry-run")
+    text = proc.stderr + proc.stdout
+    assert proc.returncode != 0
+    assert f"invalid config: {kind}.{name}: {name!r} is not a {kind[:-1]}" in text
+    known = "fig4_angles_vs_softness" if kind == "figures" else "fig4_dft_vs_analytic"
+    assert known in text.split(f"invalid config: {kind}.{name}")[1]
+    assert not (tmp_path / "results").exists()
+
+
+#: An output added to the package: a table and a figure of the same name, from any studies.
+NEW_OUTPUT = '''"""Figure and table ``case_count``: the number of cases of each study (a test's output).
+
+Reads the datasets of any studies, no case file; writes one row per study and a bar chart.
+"""
+
+import matplotlib.pyplot as plt
+
+from wetsim.outputs import style
+from wetsim.outputs.common import caption_text, study_names
+
+READS_CASE_FILES = False
+
+
+def table(datasets):
+    return ("study", "cases"), [dict(study=ds.attrs["study"], cases=int(ds.converged.size))
+                                for ds in datasets]
+
+
+def table_caption(table, studies):
+    return caption_text([f"The number of cases of {study_names(studies)}."])
+
+
+def draw(datasets, cases, paths):
+    fig, ax = plt.subplots()
+    ax.bar([ds.attrs["study"] for ds in datasets], [ds.converged.size for ds in datasets])
+    style.save(fig, paths)
+
+
+def figure_caption(datasets):
+    return caption_text(["The number of cases of each study."])
+'''
+
+
+def test_an_output_is_one_module_plus_its_config_entry(tmp_path):
+    """The two files the test writes, a module of wetsim.outputs (in a copy of the package,
+    first on the path) and a config that names it under figures: and tables:, are all the
+    pipeline needs: its dry run plans the figure and the table, and a run writes them."""
+    package = tmp_path / "package"
+    shutil.copytree(ROOT / "src" / "wetsim", package / "wetsim",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    (package / "wetsim" / "outputs" / "case_count.py").write_text(NEW_OUTPUT)
+    config = {"studies": {"young": {"models": ["analytic"], "theta_Y": [0.5, 0.96],
+                                    "gamma_SV": [1.0], "substrate": {"kind": "rigid"}}},
+              "figures": {"case_count": {"studies": ["young"]}},
+              "tables": {"case_count": {"studies": ["young"]}}}
+    (tmp_path / "work").mkdir()
+    work = copy_pipeline(tmp_path / "work", config)
+    env = {**os.environ, "PYTHONPATH": str(package)}
+    assert planned_jobs(work, env=env) == {"solve_case": 2, "study_dataset": 1, "figure": 1,
+                                           "table": 1}
+    proc = snakemake(work, env=env)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert read_csv(work / "results" / "tables" / "case_count.csv") == [
+        {"study": "young", "cases": "2"}]
+    caption = (work / "results" / "tables" / "case_count.caption.rst").read_text()
+    assert caption == "The number of cases of ``young``.\n"
+    for suffix in (".pdf", ".png"):
+        assert (work / "results" / "figures" / f"case_count{suffix}").stat().st_size > 1000
 
 
 def test_a_scene_runs_alone_with_its_results_under_its_name(tmp_path):

@@ -26,26 +26,29 @@ rule solve_case:
         ),
     output:
         "results/cases/{case}.nc",
-    params:
-        case=lambda wildcards: ALL_CASES[wildcards.case].identity(),
-        code=lambda wildcards: solver_code(wildcards.case),
     log:
         "results/logs/cases/{case}.log",
     benchmark:
         job_benchmark("{case}")
-    threads: 1
     # on a cluster the analytic cases (under a second each) share SLURM jobs (the
     # profile's group-components says how many); groups apply to cluster runs only
     group:
-        lambda wildcards: "analytic_cases" if ALL_CASES[wildcards.case].model == "analytic" else None
+        lambda wildcards: (
+            "analytic_cases" if ALL_CASES[wildcards.case].model == "analytic" else None
+        )
+    threads: 1
     resources:
         # the DFT solvers stop themselves at time_limit (s) and write the case; runtime
         # (min) leaves a scheduler the margin to let them; an analytic case takes < 1 s
         time_limit=lambda wildcards: TIME_LIMITS[wildcards.case],
         runtime=lambda wildcards: (
-            ANALYTIC_RUNTIME if ALL_CASES[wildcards.case].model == "analytic"
+            ANALYTIC_RUNTIME
+            if ALL_CASES[wildcards.case].model == "analytic"
             else TIME_LIMITS[wildcards.case] // 60 + 5
         ),
+    params:
+        case=lambda wildcards: ALL_CASES[wildcards.case].identity(),
+        code=lambda wildcards: solver_code(wildcards.case),
     script:
         "../scripts/solve_case.py"
 
@@ -57,21 +60,37 @@ rule accuracy_cost:
         benchmarks=[job_benchmark(rung.case_id) for rung in RUNGS],
     output:
         # the files of ACCURACY_COST, three of them in the report with their captions
-        **{name: path for name, path in ACCURACY_COST.items()
-           if name not in ("figure_png", "table_html", "presets_html")},
-        figure_png=report(ACCURACY_COST["figure_png"],
-                          caption="../report/accuracy_cost_figure.rst",
-                          category="Figures", subcategory="Accuracy and cost"),
-        table_html=report(ACCURACY_COST["table_html"],
-                          caption="../report/accuracy_cost_table.rst",
-                          category="Tables", subcategory="Accuracy and cost"),
-        presets_html=report(ACCURACY_COST["presets_html"],
-                            caption="../report/accuracy_presets_table.rst",
-                            category="Tables", subcategory="Accuracy and cost"),
-    params:
-        rungs=[dict(label=r.label, kind=r.kind, knob=r.knob, value=r.value, case_id=r.case_id)
-               for r in RUNGS],
+        **{
+            name: path
+            for name, path in ACCURACY_COST.items()
+            if name not in ("figure_png", "table_html", "presets_html")
+        },
+        figure_png=report(
+            ACCURACY_COST["figure_png"],
+            caption="../report/accuracy_cost_figure.rst",
+            category="Figures",
+            subcategory="Accuracy and cost",
+        ),
+        table_html=report(
+            ACCURACY_COST["table_html"],
+            caption="../report/accuracy_cost_table.rst",
+            category="Tables",
+            subcategory="Accuracy and cost",
+        ),
+        presets_html=report(
+            ACCURACY_COST["presets_html"],
+            caption="../report/accuracy_presets_table.rst",
+            category="Tables",
+            subcategory="Accuracy and cost",
+        ),
     log:
         "results/logs/accuracy_cost.log",
+    params:
+        rungs=[
+            dict(label=r.label, kind=r.kind, knob=r.knob, value=r.value, case_id=r.case_id)
+            for r in RUNGS
+        ],
+        # redrawn when its output module changes (wetsim.io.provenance.source_hash)
+        code=drawing_code("accuracy_cost"),
     script:
         "../scripts/accuracy_cost.py"

@@ -5,10 +5,12 @@ import yaml
 
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
-from wetsim.provenance import code_hash, source_hash
-from wetsim.scene import ParameterError
-from wetsim.scenes import load_scene
-from wetsim.study import expand_config, time_limits
+import wetsim.outputs
+from wetsim.cases.solver import solver_name
+from wetsim.io.provenance import code_hash, source_hash
+from wetsim.cases.case import ParameterError
+from wetsim.studies.scenes import load_scene
+from wetsim.studies.grid import expand_config, time_limits
 
 validate(config, "../schemas/config.schema.yaml")
 
@@ -34,33 +36,46 @@ ALL_CASES = {case_id: case for cases in CASES.values() for case_id, case in case
 ALL_CASES.update((rung.case_id, rung.case) for rung in RUNGS)
 TIME_LIMITS = time_limits(config, CASES, RUNGS)
 
-for _kind, _entries in (("figures", FIGURES), ("tables", TABLES)):
+# A figure or table of the config is a module of wetsim.outputs of that kind (one that
+# draws, or one that tabulates), drawn from studies of the config.
+for _kind, _entries in (("figure", FIGURES), ("table", TABLES)):
+    _known = wetsim.outputs.names(_kind) if _entries else []
     for _name, _studies in _entries.items():
+        if _name not in _known:
+            raise WorkflowError(
+                f"invalid config: {_kind}s.{_name}: {_name!r} is not a {_kind} of "
+                f"wetsim.outputs (the {_kind}s: {', '.join(_known)})"
+            )
         for _study in _studies:
             if _study not in CASES:
                 raise WorkflowError(
-                    f"invalid config: {_kind}.{_name}.studies: {_study!r} is not one of "
+                    f"invalid config: {_kind}s.{_name}.studies: {_study!r} is not one of "
                     f"the studies ({', '.join(CASES)})"
                 )
 
-# Figures drawn from the case files (interface profiles), not only from datasets.
-PROFILE_OUTPUTS = {"fig1_profiles", "lens_profiles"}
 
 # Minutes a scheduler gives an analytic case (it takes well under a second; the job's
 # Snakemake starts in a few seconds).
 ANALYTIC_RUNTIME = 2
 
 
-# A case depends on the source of its solver (wetsim.provenance.code_hash): a change of
+# A case depends on the source of its solver (wetsim.io.provenance.code_hash): a change of
 # that code reruns the cases of that solver, and only those.
 def solver_code(case_id):
-    return code_hash(ALL_CASES[case_id].solver)
+    return code_hash(solver_name(ALL_CASES[case_id]))
 
 
-# A figure or a table depends on the source that draws it: a change of that code redraws
-# every figure (or table), and reruns no case.
-DRAWING_CODE = {"figure": source_hash(("plotting", "captions")),
-                "table": source_hash(("tables", "captions"))}
+# A figure or a table depends on the source of its own output module and of what that
+# imports (wetsim.io.provenance.source_hash): a change of that code redraws that output
+# only, and reruns no case.
+def drawing_code(name):
+    return source_hash((f"wetsim.outputs.{name}",))
+
+
+# A figure is drawn from the case files of its studies too (interface profiles) when its
+# output module says so.
+def reads_case_files(name):
+    return wetsim.outputs.output(name).READS_CASE_FILES
 
 
 wildcard_constraints:
@@ -78,9 +93,11 @@ ACCURACY_COST = {
     "figure_pdf": "results/figures/accuracy_cost.pdf",
     "figure_png": "results/figures/accuracy_cost.png",
     "figure_caption": "results/figures/accuracy_cost.caption.rst",
-    **{f"{key}_{ext}": f"results/tables/{name}.{ext}"
-       for key, name in (("table", "accuracy_cost"), ("presets", "accuracy_presets"))
-       for ext in ("csv", "md", "html")},
+    **{
+        f"{key}_{ext}": f"results/tables/{name}.{ext}"
+        for key, name in (("table", "accuracy_cost"), ("presets", "accuracy_presets"))
+        for ext in ("csv", "md", "html")
+    },
     "table_caption": "results/tables/accuracy_cost.caption.rst",
     "presets_caption": "results/tables/accuracy_presets.caption.rst",
 }
@@ -101,9 +118,11 @@ def study_cases(studies):
     return [path for study in studies for path in case_files(study)]
 
 
-# The scene figures and the paper figures that draw them.
-SCENE_FIGURE_FUNCTIONS = {"angles_vs_softness": "fig4_angles_vs_softness",
-                          "profiles": "fig1_profiles"}
+# The scene figures and the paper figures' output modules that draw them.
+SCENE_FIGURE_OUTPUTS = {
+    "angles_vs_softness": "fig4_angles_vs_softness",
+    "profiles": "fig1_profiles",
+}
 
 
 def scene_outputs():

@@ -6,9 +6,9 @@ rule study_dataset:
         lambda wildcards: case_files(wildcards.study),
     output:
         "results/datasets/{study}.nc",
-    params:
-        study=lambda wildcards: wildcards.study,
     log:
         "results/logs/datasets/{study}.log",
+    params:
+        study=lambda wildcards: wildcards.study,
     script:
         "../scripts/study_dataset.py"

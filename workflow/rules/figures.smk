@@ -1,27 +1,29 @@
-# The paper's figures, drawn from the study datasets.
+# The figures, drawn from the study datasets by their output modules (wetsim.outputs).
 
 
 rule figure:
     input:
         datasets=lambda wildcards: study_datasets(FIGURES[wildcards.figure]),
         cases=lambda wildcards: (
-            study_cases(FIGURES[wildcards.figure])
-            if wildcards.figure in PROFILE_OUTPUTS
-            else []
+            study_cases(FIGURES[wildcards.figure]) if reads_case_files(wildcards.figure) else []
         ),
     output:
         pdf="results/figures/{figure}.pdf",
-        png=report("results/figures/{figure}.png", caption="../report/caption.rst",
-                   category="Figures", subcategory="Paper figures"),
+        png=report(
+            "results/figures/{figure}.png",
+            caption="../report/caption.rst",
+            category="Figures",
+            subcategory="Paper figures",
+        ),
         caption="results/figures/{figure}.caption.rst",
-    params:
-        figure=lambda wildcards: wildcards.figure,
-        # redrawn when the drawing code changes (wetsim.provenance.source_hash)
-        code=DRAWING_CODE["figure"],
-    wildcard_constraints:
-        figure="|".join(FIGURES) or "(?!)",
     log:
         "results/logs/figures/{figure}.log",
+    wildcard_constraints:
+        figure="|".join(FIGURES) or "(?!)",
+    params:
+        figure=lambda wildcards: wildcards.figure,
+        # redrawn when its output module changes (wetsim.io.provenance.source_hash)
+        code=lambda wildcards: drawing_code(wildcards.figure),
     script:
         "../scripts/figure.py"
 
@@ -32,21 +34,25 @@ rule scene_figure:
         datasets=lambda wildcards: study_datasets(SCENE_FIGURES[wildcards.figure]),
         cases=lambda wildcards: (
             study_cases(SCENE_FIGURES[wildcards.figure])
-            if SCENE_FIGURE_FUNCTIONS[wildcards.figure] in PROFILE_OUTPUTS
+            if reads_case_files(SCENE_FIGURE_OUTPUTS[wildcards.figure])
             else []
         ),
     output:
         pdf="results/scenes/{scene}/{figure}.pdf",
-        png=report("results/scenes/{scene}/{figure}.png", caption="../report/caption.rst",
-                   category="Scene {scene}", subcategory="Figures"),
+        png=report(
+            "results/scenes/{scene}/{figure}.png",
+            caption="../report/caption.rst",
+            category="Scene {scene}",
+            subcategory="Figures",
+        ),
         caption="results/scenes/{scene}/{figure}.caption.rst",
-    params:
-        figure=lambda wildcards: SCENE_FIGURE_FUNCTIONS[wildcards.figure],
-        code=DRAWING_CODE["figure"],
+    log:
+        "results/logs/scenes/{scene}/{figure}.log",
     wildcard_constraints:
         scene=SCENE.name if SCENE else "(?!)",
         figure="|".join(SCENE_FIGURES) or "(?!)",
-    log:
-        "results/logs/scenes/{scene}/{figure}.log",
+    params:
+        figure=lambda wildcards: SCENE_FIGURE_OUTPUTS[wildcards.figure],
+        code=lambda wildcards: drawing_code(SCENE_FIGURE_OUTPUTS[wildcards.figure]),
     script:
         "../scripts/figure.py"

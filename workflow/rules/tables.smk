@@ -1,4 +1,4 @@
-# Comparison tables, drawn from the study datasets.
+# The tables, computed from the study datasets by their output modules (wetsim.outputs).
 
 
 rule table:
@@ -7,16 +7,20 @@ rule table:
     output:
         csv="results/tables/{table}.csv",
         md="results/tables/{table}.md",
-        html=report("results/tables/{table}.html", caption="../report/caption.rst",
-                    category="Tables", subcategory="Comparisons"),
+        html=report(
+            "results/tables/{table}.html",
+            caption="../report/caption.rst",
+            category="Tables",
+            subcategory="Comparisons",
+        ),
         caption="results/tables/{table}.caption.rst",
-    params:
-        table=lambda wildcards: wildcards.table,
-        code=DRAWING_CODE["table"],
-    wildcard_constraints:
-        table="|".join(TABLES) or "(?!)",
     log:
         "results/logs/tables/{table}.log",
+    wildcard_constraints:
+        table="|".join(TABLES) or "(?!)",
+    params:
+        table=lambda wildcards: wildcards.table,
+        code=lambda wildcards: drawing_code(wildcards.table),
     script:
         "../scripts/table.py"
 
@@ -28,15 +32,19 @@ rule scene_cases:
     output:
         csv="results/scenes/{scene}/cases.csv",
         md="results/scenes/{scene}/cases.md",
-        html=report("results/scenes/{scene}/cases.html", caption="../report/caption.rst",
-                    category="Scene {scene}", subcategory="Cases"),
+        html=report(
+            "results/scenes/{scene}/cases.html",
+            caption="../report/caption.rst",
+            category="Scene {scene}",
+            subcategory="Cases",
+        ),
         caption="results/scenes/{scene}/cases.caption.rst",
-    params:
-        table="cases",
-        code=DRAWING_CODE["table"],
-    wildcard_constraints:
-        scene=SCENE.name if SCENE else "(?!)",
     log:
         "results/logs/scenes/{scene}/cases.log",
+    wildcard_constraints:
+        scene=SCENE.name if SCENE else "(?!)",
+    params:
+        table="cases",
+        code=drawing_code("cases"),
     script:
         "../scripts/table.py"

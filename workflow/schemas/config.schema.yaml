@@ -2,23 +2,25 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   wetsim study configuration. Structure, types, and the ranges of single-valued
   keys (resolution values, time_limit, measure_distance, closure_k) are checked
-  here, with the ranges that wetsim.resolution and wetsim.validation enforce;
+  here, with the ranges that wetsim.cases.resolution and wetsim.cases.validation enforce;
   every value of a swept key (a list or a generated grid), and cross-field
   rules (gamma_SL = gamma_SV - cos theta_Y > 0, core < extent, the dft's
-  softness range) are checked by wetsim.study when the cases are expanded.
+  softness range) are checked by wetsim.studies.grid when the cases are expanded.
   Alternatives are written with if/then rather than oneOf, so that an error
   names the offending key or value.
 type: object
 additionalProperties: false
 required: [studies, figures, tables]
 $defs:
+  # array keywords apply to a list only, object keywords to a grid only; a number may be
+  # written as text ('inf', '1e3'), as in a case
   number_or_grid:
-    description: >
-      a number, a list of numbers, or {linspace|logspace: [start, stop, num]}
-      (array keywords apply to a list only, object keywords to a grid only)
-    type: [number, array, object]
+    description: "a number, a list of numbers, or {linspace|logspace: [start, stop, num]}"
+    type: [number, string, array, object]
+    if: {type: string}
+    then: {$ref: "case.schema.yaml#/$defs/number"}
     minItems: 1
-    items: {type: number}
+    items: {$ref: "case.schema.yaml#/$defs/number"}
     additionalProperties: false
     minProperties: 1
     maxProperties: 1
@@ -43,45 +45,29 @@ $defs:
     type: integer
     minimum: 1
     description: wall-time limit of one case, s (then the case ends with status time_limit)
-  preset: {enum: [fast, default, accurate, coarse, fine]}
-  resolution:
-    description: >
-      dft: a preset (fast, default, accurate; coarse and fine are the old names
-      of fast and accurate), {target_error: rad} (the cheapest setting measured
-      by the accuracy-cost study that meets it), or explicit values over a preset
-      (ranges of wetsim.resolution.Resolution; core < extent is checked there)
-    type: [string, object]
-    if: {type: string}
-    then: {$ref: "#/$defs/preset"}
-    else:
-      if: {required: [target_error]}
-      then:
-        additionalProperties: false
-        properties:
-          target_error: {type: number, exclusiveMinimum: 0}
-      else:
-        additionalProperties: false
-        properties:
-          preset: {$ref: "#/$defs/preset"}
-          spacing_at_line: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-          growth_ratio: {type: number, minimum: 1, maximum: 2}
-          solid_growth_ratio: {type: number, minimum: 1, maximum: 2}
-          dft_extent: {type: number, minimum: 1, maximum: 100}
-          core: {type: number, minimum: 0, exclusiveMaximum: 1.0e+8}
-          extent: {type: number, minimum: 10, maximum: 1.0e+8}
-          tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.0e-3}
-          max_iterations: {type: integer, minimum: 1}
+  resolution: {$ref: "case.schema.yaml#/$defs/resolution"}
   study_list:
+    description: the studies whose datasets the output reads
     type: array
     minItems: 1
     items: {type: string}
+  output_name:
+    type: string
+    pattern: "^[a-z][a-z0-9_]*$"
+    description: the name of a module of wetsim.outputs
+  output:
+    type: object
+    additionalProperties: false
+    required: [studies]
+    properties: {studies: {$ref: "#/$defs/study_list"}}
   study:
     type: object
     additionalProperties: false
     required: [theta_Y, gamma_SV, substrate]
     properties:
-      description: {type: string}
+      description: {type: string, description: "what the study is for (shown in its dataset)"}
       models:
+        description: "the models to solve each case with: analytic (eqs. 3-8), dft"
         $ref: "#/$defs/choice_or_list"
         items: {enum: [analytic, dft]}
         if: {type: string}
@@ -106,10 +92,13 @@ $defs:
       substrate:
         type: object
         required: [kind]
+        description: the solid (or liquid) and the values of its keys to sweep
         properties:
-          kind: {enum: [rigid, elastic, liquid]}
+          kind:
+            enum: [rigid, elastic, liquid]
+            description: "rigid: a wedge; elastic: the incompressible layer; liquid: the lens"
         allOf:
-          # liquid (the lens, docs/theory.md 4.5) takes no other key: wetsim.study refuses
+          # liquid (the lens, docs/theory.md 4.5) takes no other key: wetsim.studies.grid refuses
           # softness, h_over_a, transmission and theta_S by name, with the reason
           - if: {properties: {kind: {const: liquid}}}
             then:
@@ -131,6 +120,7 @@ $defs:
                 h_over_a: {$ref: "#/$defs/number_or_grid", description: "layer thickness / a, in (1, inf]"}
                 transmission:
                   $ref: "#/$defs/choice_or_list"
+                  description: how the capillary stress reaches the solid (docs/theory.md 4)
                   items: {enum: [normal, vectorial]}
                   if: {type: string}
                   then: {enum: [normal, vectorial]}
@@ -153,11 +143,13 @@ properties:
     properties:
       cases:
         type: object
+        description: "case name -> a dft case (as in a case file: theta_Y, gamma_SV, substrate)"
         minProperties: 1
         additionalProperties: {type: object}
         propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}
       ladders:
         type: object
+        description: "knob -> its values, coarsest first; refinement: factors of the default preset's spacings"
         minProperties: 1
         additionalProperties: false
         properties:
@@ -174,84 +166,21 @@ properties:
     description: prefactor k of the analytic closure eq. 4 (default 3/(2 pi), Flamant at x = a)
   studies:
     type: object
+    description: "study name -> its cases: the Cartesian product of the lists of its keys"
     minProperties: 1
     additionalProperties: {$ref: "#/$defs/study"}
     propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
   figures:
     type: object
-    additionalProperties: false
-    properties:
-      fig2_liquid_vs_solid_angle:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      fig4_angles_vs_softness:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      fig1c_saturation:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      fig1_profiles:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      lens_profiles:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      double_transition:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
+    description: >
+      figure name -> the studies it is drawn from; the name is a module of wetsim.outputs
+      that draws (checked by workflow/rules/common.smk against the modules present)
+    propertyNames: {$ref: "#/$defs/output_name"}
+    additionalProperties: {$ref: "#/$defs/output"}
   tables:
     type: object
-    additionalProperties: false
-    properties:
-      limits:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      stress:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      fig2_dft_vs_eq3:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      fig4_dft_vs_analytic:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      saturation:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      lens_vs_neumann:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      drops:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
-      double_transition:
-        type: object
-        additionalProperties: false
-        required: [studies]
-        properties: {studies: {$ref: "#/$defs/study_list"}}
+    description: >
+      table name -> the studies it is computed from; the name is a module of wetsim.outputs
+      that tabulates (checked by workflow/rules/common.smk against the modules present)
+    propertyNames: {$ref: "#/$defs/output_name"}
+    additionalProperties: {$ref: "#/$defs/output"}

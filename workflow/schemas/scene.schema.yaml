@@ -4,7 +4,7 @@ description: >
   (pint strings such as '64 mN/m', '3 kPa', '50 um', '75 deg') or in the
   paper's plain numbers, and what the scene wants. Structure and types are
   checked here; units, dimensions and physics (E > 0, h > a, gamma_SL > 0,
-  the ranges of the dimensionless numbers) by wetsim.scenes.load_scene, with
+  the ranges of the dimensionless numbers) by wetsim.studies.scenes.load_scene, with
   the key path in the message.
 type: object
 additionalProperties: false
@@ -49,28 +49,30 @@ $defs:
         items: {$ref: "#/$defs/value"}
       - {$ref: "#/$defs/grid"}
 properties:
-  description: {type: string}
-  reference: {type: string}
+  description: {type: string, description: what the scene is (shown in its plan and table)}
+  reference: {type: string, description: the paper or experiment it follows}
   a:
     $ref: "#/$defs/swept"
     description: "the molecular size a, the cut-off of the interactions (a length, e.g. '0.5 nm')"
   liquid:
     type: object
+    description: the liquid
     additionalProperties: false
     required: [theta_Y]
     properties:
-      name: {type: string}
+      name: {type: string, description: "the liquid's name (e.g. glycerol)"}
       gamma: {$ref: "#/$defs/swept", description: "liquid-vapour tension (e.g. '64 mN/m')"}
       theta_Y: {$ref: "#/$defs/swept", description: "Young's angle: '75 deg', or a number in rad"}
   solid:
     type: object
+    description: "the solid: gamma_SV or gamma_SL, E or softness, h or h_over_a (not both of a pair)"
     additionalProperties: false
     allOf:
       - oneOf: [{required: [gamma_SV]}, {required: [gamma_SL]}]
       - oneOf: [{required: [E]}, {required: [softness]}]
       - not: {required: [h, h_over_a]}
     properties:
-      name: {type: string}
+      name: {type: string, description: "the solid's name (e.g. silicone gel)"}
       gamma_SV: {$ref: "#/$defs/swept", description: "solid-vapour tension, or a number in units of gamma"}
       gamma_SL: {$ref: "#/$defs/swept", description: "solid-liquid tension, or a number in units of gamma"}
       E: {$ref: "#/$defs/swept", description: "Young's modulus (e.g. '3 kPa'); inf: a rigid solid"}
@@ -79,6 +81,7 @@ properties:
       h_over_a: {$ref: "#/$defs/swept", description: "h/a, instead of h"}
       theta_S: {$ref: "#/$defs/swept", description: "opening angle of a rigid wedge (E: inf), default 180 deg"}
       transmission:
+        description: "normal (default) | vectorial, or a list of both"
         oneOf:
           - {enum: [normal, vectorial]}
           - {type: array, minItems: 1, items: {enum: [normal, vectorial]}}
@@ -87,6 +90,7 @@ properties:
         description: "dft: move the surface by u_x too (default false: heights u_z(x))"
   wants:
     type: object
+    description: what the scene wants computed, and how accurately
     additionalProperties: false
     properties:
       outputs:

@@ -2,7 +2,7 @@
 import json
 import sys
 
-from wetsim.warmup import warm_up
+from wetsim.cli.warmup import warm_up
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 (snakemake object)
 record = warm_up()

@@ -1,7 +1,7 @@
 """Combine the case files of one study into its dataset (rule study_dataset)."""
 import sys
 
-from wetsim import io
+from wetsim.io import netcdf
 
 sys.stdout = sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 (snakemake object)
-io.write_study(snakemake.input, snakemake.params.study, snakemake.output[0])  # noqa: F821
+netcdf.write_study(snakemake.input, snakemake.params.study, snakemake.output[0])  # noqa: F821

@@ -1,0 +1,610 @@
+"""Solve one case with the model and the effects that its scene asks for.
+
+Every solver returns a :class:`CaseResult`: the measured angles and forces,
+and the numbers that say how far to trust them (converged, residual,
+iterations, resolution, wall time).  A case that did not converge is
+returned, flagged, never dropped or raised away, so that its file says so:
+``status`` names why (:data:`wetsim.cases.status.STATUSES`), ``reason`` says it in words, and
+its results are NaN (never a value that looks solved).  A case that leaves
+linear elasticity (largest |du/dx| above 1) carries a ``warning``.
+"""
+
+import functools
+import math
+import time
+import traceback
+from dataclasses import dataclass, field
+
+import numpy as np
+from threadpoolctl import ThreadpoolController
+
+from wetsim.cases.case import Case
+from wetsim.cases.resolution import DFT_MAX_SPACING
+from wetsim.cases.status import LINEAR_ELASTICITY_LIMIT, STATUSES
+from wetsim.cases.validation import ParameterError
+from wetsim.kernels.layer import node_weights
+from wetsim.numerics import geometry
+from wetsim.numerics.continuation import solve_near, solve_with_continuation
+from wetsim.physics import elastic_drop, wedge
+from wetsim.physics.drop import DropProblem
+from wetsim.physics.elastic import ElasticProblem, contact_angles
+from wetsim.physics.interface import SolidShape
+from wetsim.physics.lens import LensProblem
+from wetsim.physics.rigid_wedge import RigidWedgeProblem
+from wetsim.physics.stress import surface_force
+
+#: Order of convergence of the DFT angles under refinement in the asymptotic
+#: range (measured 1.8-1.9 on flat and wedge solids) and the smallest order the
+#: error estimate assumes: the estimate observes the order from solves at
+#: spacings h, 2h and 4h (where 4h still resolves a) and keeps it in
+#: [MIN_ORDER, DFT_ORDER], so it is never below the order-2 estimate; on a
+#: steep solid surface (normal transmission, softness 1000: |du/dx| ~ 13) the
+#: angles converge far more slowly and the order-2 estimate understated the
+#: error about 10x (accuracy-cost study).
+DFT_ORDER = 2.0
+MIN_ORDER = 0.5
+#: The continuations of a coupled case: the solve, and the error-estimate solves.
+SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
+#: BLAS threads of a solve.  Its LU factorisations are of a few hundred unknowns, where
+#: OpenBLAS threads cost more than they gain and compete with numba's threads: the LU of
+#: the 751 unknowns of a coupled case took 204 ms on OpenBLAS's two threads against 11 ms
+#: on one (benchmarks/profile_coupled.py, 2026-12-15, loaded host).  The pipeline's jobs
+#: get one BLAS thread from Snakemake already; this holds for every caller.
+BLAS_THREADS = 1
+#: The angles at the corner scale of an elastic DFT case (docs/theory.md section 4.4) are
+#: measured on the faces' chords between arclengths CORNER_DISTANCE/2 and CORNER_DISTANCE
+#: (a): beyond the vectorial model's nose, whose faces reach their corner tilts within
+#: 0.5-1.2 a (a chord from the line would keep 0.03 rad of it at 10 a), and well inside
+#: the elastic length Gamma/E of the soft cases (at softness 1e4 the elastic load within
+#: 10 a is 0.002 gamma, and the corner balance (C4)-(C5) gives theta_S to 1e-3 rad).
+CORNER_DISTANCE = 10.0
+#: The angles at the corner scale, in the order of :func:`wetsim.physics.elastic.contact_angles`.
+CORNER_ANGLES = ("theta_L_at_corner", "theta_S_at_corner", "theta_SL_at_corner",
+                 "theta_SV_at_corner")
+#: Results of a case that are NaN unless it converged (diagnostics stay).
+DIAGNOSTIC_VALUES = {"measure_distance", "corner_distance", "n_nodes", "spacing_at_line",
+                     "growth_ratio", "extent", "tolerance", "continuation_steps",
+                     "continuation_folds", "softness_reached",
+                     "closure_k"}
+
+
+@dataclass
+class CaseResult:
+    """Outcome of one case.  ``values`` maps variable names of :mod:`wetsim.io.netcdf` to floats."""
+
+    case: Case
+    values: dict
+    converged: bool
+    residual: float
+    iterations: int
+    wall_time: float
+    resolution: str
+    profiles: dict = field(default_factory=dict)
+    status: str = "converged"       # one of wetsim.cases.status.STATUSES
+    reason: str = ""                # why it did not converge, in words
+    warning: str = ""               # e.g. outside linear elasticity
+
+    def __post_init__(self):
+        """A result that did not converge claims no value: its results become NaN."""
+        assert self.status in STATUSES and (self.status == "converged") == self.converged
+        if not self.converged:
+            self.values = {name: (value if name in DIAGNOSTIC_VALUES else math.nan)
+                           for name, value in self.values.items()}
+            self.profiles = {}
+
+
+def solve_analytic(case):
+    """Analytic wedge model: eq. 3 on a rigid wedge, eqs. 3-8 closed by eq. 4 on an elastic
+    solid."""
+    start = time.perf_counter()
+    if case.substrate.kind == "liquid":
+        theta_L, theta_S = wedge.neumann_angles(case.theta_Y, case.gamma_SV)
+        values = {"theta_L": theta_L, "theta_S": theta_S, "theta_SL": math.pi - theta_S,
+                  "theta_SV": 0.0}
+        residual, iterations = 0.0, 0
+        resolution = "analytic: Neumann's triangle in closed form (W11), the dry face level"
+    elif case.substrate.kind == "rigid":
+        theta_S = case.substrate.theta_S
+        theta_L = float(wedge.liquid_angle(theta_S, case.theta_Y))
+        f_t, f_n = wedge.liquid_on_solid_force(theta_L, theta_S, case.theta_Y)
+        tilt = 0.5 * (math.pi - theta_S)
+        values = {"theta_L": theta_L, "theta_S": theta_S, "theta_SL": tilt, "theta_SV": tilt,
+                  "f_t": float(f_t), "f_n": float(f_n)}
+        residual, iterations = 0.0, 0
+        resolution = "analytic: eq. 3 in closed form"
+    else:
+        angles = wedge.solve(case.theta_Y, case.gamma_SV, case.softness,
+                             case.transmission, case.closure_k)
+        values = angles.as_dict()
+        residual, iterations = angles.residual, angles.iterations
+        resolution = (f"analytic: closure eq. 4 by Brent's method, "
+                      f"relative tolerance {wedge.CLOSURE_RTOL:.1e} on (pi - theta_S)/2")
+    values["closure_k"] = case.closure_k
+    return CaseResult(case, values, converged=True, residual=residual, iterations=iterations,
+                      wall_time=time.perf_counter() - start, resolution=resolution)
+
+
+def _rigid_interface(case, resolution, deadline, near=None):
+    """``(problem, solution)``: Newton from a straight interface at eq. 3's angle, or, given
+    ``near = (problem, solution)`` at another resolution, from that solution resampled."""
+    solid = SolidShape.wedge(case.substrate_angle)
+    problem = RigidWedgeProblem(case.theta_Y, solid, resolution)
+    if near is None:
+        start = problem.straight(float(wedge.liquid_angle(case.substrate_angle, case.theta_Y)))
+    else:
+        start = problem.free.sampled(near[1].angles, near[0].free)
+    return problem, problem.solve(start, deadline)
+
+
+def _richardson_error(value, coarse_value, coarser_value):
+    """``(error, order)``: discretisation error of ``value`` from solves at 2 and 4 times the
+    spacing (docs/theory.md section 7.3).
+
+    error = |f_h - f_2h| / (2^p - 1), with the order p = log2(|f_2h - f_4h| / |f_h - f_2h|)
+    kept in [MIN_ORDER, DFT_ORDER]; p = DFT_ORDER when the 4h solve has no value (NaN).
+    """
+    step, coarse_step = abs(value - coarse_value), abs(coarse_value - coarser_value)
+    order = DFT_ORDER
+    if step > 0 and math.isfinite(coarse_step):
+        observed = math.log2(coarse_step / step) if coarse_step > 0 else -math.inf
+        order = min(DFT_ORDER, max(MIN_ORDER, observed))
+    return step / (2.0 ** order - 1.0), order
+
+
+def _coarser(resolution):
+    """The resolution at four times the spacing, or None where its spacing at the line
+    would no longer resolve the cut-off a (above ``DFT_MAX_SPACING``) or a growth ratio
+    would leave its range (a ratio to the fourth power): there the order cannot be
+    observed and the estimate takes order 2."""
+    if 4 * resolution.spacing_at_line > DFT_MAX_SPACING:
+        return None
+    try:
+        return resolution.refined(0.25)
+    except ParameterError:
+        return None
+
+
+def _error_estimate_solves(solve, resolution, near):
+    """The solves at 2 and 4 times the spacing of the Richardson estimates, each from the
+    solution ``near`` resampled: ``solve(resolution, near, label)`` for each, ``label`` of
+    :data:`SOLVES`.  Returns the two ``(problem, solution)`` pairs, the second ``(None,
+    None)`` where 4 times the spacing no longer resolves a (:func:`_coarser`)."""
+    coarse = solve(resolution.refined(0.5), near, SOLVES[1])
+    coarser_resolution = _coarser(resolution)
+    return coarse, (solve(coarser_resolution, near, SOLVES[2]) if coarser_resolution
+                    else (None, None))
+
+
+def _solved_with_estimates(solve, case, deadline):
+    """``problem, solution, coarse, coarser``: ``solve(case, resolution, deadline[, near])``
+    at the case's resolution, then from its solution the error-estimate solves
+    (:func:`_error_estimate_solves`, each a ``(problem, solution)`` pair)."""
+    problem, solution = solve(case, case.resolution, deadline)
+    coarse, coarser = _error_estimate_solves(
+        lambda resolution, near, label: solve(case, resolution, deadline, near),
+        case.resolution, (problem, solution))
+    return problem, solution, coarse, coarser
+
+
+def _status(solution, coarse, resolution, what):
+    """``(status, reason)`` of a case from its solve and its error-estimate solve."""
+    for label, result in (("", solution), ("the error-estimate solve at twice the spacing: ",
+                                           coarse)):
+        if result is not None and result.stop != "converged":
+            reason = (f"{label}{result.stop}: {what(result)}, residual {result.residual:.3g} "
+                      f"(tolerance {resolution.tolerance:g}), {result.iterations} Newton "
+                      f"iterations")
+            return result.stop, reason
+    return "converged", ""
+
+
+def _interface_profiles(lv, wet, dry):
+    """The three interfaces as polylines from the contact line (case-file profiles)."""
+    return {f"{name}_{axis}": (name, nodes[:, column])
+            for name, nodes in (("lv", lv), ("wet", wet), ("dry", dry))
+            for column, axis in enumerate("xz")}
+
+
+def _resolution_values(resolution, nodes):
+    return {"n_nodes": nodes, "spacing_at_line": resolution.spacing_at_line,
+            "growth_ratio": resolution.growth_ratio, "extent": resolution.extent,
+            "tolerance": resolution.tolerance}
+
+
+def solve_dft_rigid(case, deadline=None):
+    """Sharp-kink DFT interface on a rigid wedge (wetsim.physics.interface).
+
+    Angles are measured on chords of arclength ``measure_distance``; the
+    discretisation error of theta_L is estimated by Richardson from solves at
+    2 and 4 times the spacing, each from the solution resampled on its nodes.
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    problem, interface, (_, coarse), (_, coarser) = _solved_with_estimates(
+        _rigid_interface, case, deadline)
+    solid = problem.solid
+    ell = case.measure_distance
+
+    def liquid_angle(result):
+        if not (result and result.converged):
+            return math.nan
+        return geometry.contact_angles(solid.wet, solid.wet_direction, solid.dry,
+                                       solid.dry_direction, result.lv_direction, ell)[0]
+
+    theta_L, theta_S, theta_SL, theta_SV = geometry.contact_angles(
+        solid.wet, solid.wet_direction, solid.dry, solid.dry_direction, interface.lv_direction, ell)
+    theta_L_error, theta_L_order = _richardson_error(theta_L, liquid_angle(coarse),
+                                                     liquid_angle(coarser))
+    arclengths = resolution.arclengths()
+    liquid = solid.liquid_boundary(interface.lv, interface.lv_direction)
+    f_x, f_z = surface_force(case.theta_Y, case.gamma_SV, solid, liquid, arclengths)
+    values = {
+        "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
+        "theta_micro": interface.theta_micro, "f_x": float(f_x), "f_z": float(f_z),
+        "theta_L_error": theta_L_error, "theta_L_order": theta_L_order,
+        "measure_distance": ell,
+        **_resolution_values(resolution, len(interface.lv)),
+    }
+    extent = arclengths[-1]
+    profiles = _interface_profiles(
+        interface.lv,
+        np.stack([solid.wet[0], solid.wet[0] + extent * solid.wet_direction]),
+        np.stack([solid.dry[0], solid.dry[0] + extent * solid.dry_direction]))
+    status, reason = _status(interface, coarse, resolution, lambda result: "interface Newton")
+    return CaseResult(case, values, converged=status == "converged", residual=interface.residual,
+                      iterations=interface.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe(), profiles=profiles, status=status,
+                      reason=reason)
+
+
+def solve_dft_elastic(case, deadline=None, progress=None):
+    """Sharp-kink DFT coupled to the elastic layer (wetsim.physics.elastic), continuation in
+    softness; a drop's (wetsim.physics.elastic_drop) as well.
+
+    The error estimates compare with solves at 2 and 4 times the spacing
+    (skipped when the first one failed), each by Newton from the solution
+    sampled on its nodes (:func:`wetsim.numerics.continuation.solve_near`).
+    ``progress(label, step)``, if given, hears of every step of each
+    continuation (:class:`wetsim.numerics.continuation.ContinuationStep`), with
+    ``label`` one of :data:`SOLVES`.
+    """
+    start = time.perf_counter()
+    problem, solution = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0])
+    describe = case.resolution.describe() + (
+        f"; a drop, {problem.liquid.drop.n_unknowns - 1} cap nodes" if case.drop is not None else ""
+    ) + f"; {problem.n_solid} solid nodes"
+
+    def branch_reached(result):
+        return (f"continuation reached softness {result.softness_reached:.4g} of "
+                f"{case.softness:g} in {result.continuation_steps} steps")
+
+    if not solution.converged:      # no state at the target softness: nothing to measure
+        status, reason = _status(solution, None, case.resolution, branch_reached)
+        values = {**dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan),
+                  "continuation_steps": solution.continuation_steps,
+                  "continuation_folds": solution.folds,
+                  "softness_reached": solution.softness_reached}
+        return CaseResult(case, values, converged=False, residual=solution.residual,
+                          iterations=solution.iterations, wall_time=time.perf_counter() - start,
+                          resolution=describe, status=status, reason=reason)
+    near = (problem, problem.join(solution.angles, solution.u))
+    coarse, coarser = _error_estimate_solves(
+        lambda resolution, near, label: _elastic_solve(case, resolution, deadline, progress, label,
+                                                 near),
+        case.resolution, near)
+    measure = _elastic_drop_values if case.drop is not None else _elastic_wedge_values
+    values, profiles = measure(case, problem, solution, coarse, coarser)
+    gradient = problem.displacement_gradient(solution.u)
+    values.update(max_displacement_gradient=gradient,
+                  continuation_steps=solution.continuation_steps,
+                  continuation_folds=solution.folds, softness_reached=solution.softness_reached,
+                  **_resolution_values(case.resolution, len(problem.fields(near[1]).lv)))
+    traction = problem.traction_at(near[1])
+    profiles.update(x_solid=("solid", problem.x + case.half_width if case.drop is not None
+                             else problem.x),
+                    u_x=("solid", solution.u[:, 0]), u_z=("solid", solution.u[:, 1]),
+                    t_x=("solid", traction[:, 0]), t_z=("solid", traction[:, 1]))
+    status, reason = _status(solution, coarse[1], case.resolution, branch_reached)
+    warning = ""
+    if gradient > LINEAR_ELASTICITY_LIMIT:
+        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+    return CaseResult(case, values, converged=status == "converged",
+                      residual=solution.residual, iterations=solution.iterations,
+                      wall_time=time.perf_counter() - start, resolution=describe,
+                      profiles=profiles, status=status, reason=reason, warning=warning)
+
+
+def _elastic_wedge_values(case, problem, solution, coarse, coarser):
+    """The values and interface profiles of a coupled wedge: the angles at
+    ``measure_distance`` and at the corner scale, the forces, the ridge, their errors from
+    the ``(problem, solution)`` pairs ``coarse`` and ``coarser``."""
+    ell = case.measure_distance
+    theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
+    corner = contact_angles(problem, solution, CORNER_DISTANCE, CORNER_DISTANCE / 2)
+    z = problem.join(solution.angles, solution.u)
+    state = problem.fields(z)              # kept from Newton's last residual at z
+    P, lv = state.P, state.lv
+    solid = problem.solid_shape(P)
+    f_x, f_z = node_weights(problem.x) @ problem.traction_at(z)
+    values = {
+        "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
+        "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
+        "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
+        "measure_distance": ell, **dict(zip(CORNER_ANGLES, corner)),
+        "corner_distance": CORNER_DISTANCE,
+    }
+
+    def measured(problem, result):
+        """theta_L, theta_S, the ridge height and the two angles at the corner scale of a
+        solve (NaN where it failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 5
+        return (*contact_angles(problem, result, ell)[:2],
+                problem.surface(result.u)[problem.c, 1],
+                *contact_angles(problem, result, CORNER_DISTANCE, CORNER_DISTANCE / 2)[:2])
+
+    estimates = [_richardson_error(*triple) for triple in zip(
+        (theta_L, theta_S, values["ridge_height"], *corner[:2]),
+        measured(*coarse), measured(*coarser))]
+    values.update(theta_L_error=estimates[0][0], theta_L_order=estimates[0][1],
+                  theta_S_error=estimates[1][0], ridge_height_error=estimates[2][0],
+                  theta_L_at_corner_error=estimates[3][0],
+                  theta_S_at_corner_error=estimates[4][0])
+    if math.isfinite(case.h_over_a):
+        values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
+    return values, _interface_profiles(lv, solid.wet, solid.dry)
+
+
+def _elastic_drop_values(case, problem, solution, coarse, coarser):
+    """The values and interface profiles (drop-centred) of a drop on the layer: the angles
+    at ``measure_distance``, the apparent angle, the Laplace pressure, the ridge and the
+    dimple, the net force, their errors from ``coarse`` and ``coarser``."""
+    ell = case.measure_distance
+
+    def measured(problem, result):
+        """theta_macro, theta_L, theta_S at ell, dp (NaN where the solve failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 4
+        cap = elastic_drop.cap_solution(problem, result)
+        return (problem.liquid.drop.macro(cap)[0],
+                *elastic_drop.angles_at(problem, result, ell)[:2],
+                cap.laplace_pressure)
+
+    cap = elastic_drop.cap_solution(problem, solution)
+    theta_macro, radius = problem.liquid.drop.macro(cap)
+    P = problem.surface(solution.u)
+    estimates = [_richardson_error(*triple) for triple in zip(
+        measured(problem, solution), measured(*coarse), measured(*coarser))]
+    values = {
+        **dict(zip(("theta_L", "theta_S", "theta_SL", "theta_SV"),
+                   elastic_drop.angles_at(problem, solution, ell))),
+        "theta_micro": (geometry.angle_of(P[problem.c - 1] - P[problem.c])
+                        - solution.angles[0]) % (2 * math.pi),
+        "theta_macro": theta_macro, "macro_radius": radius,
+        "laplace_pressure": cap.laplace_pressure,
+        "apex_height": float(cap.cap[-1, 1]), "ridge_height": float(P[problem.c, 1]),
+        "dimple_depth": float(-P[0, 1]),
+        "f_z": elastic_drop.solid_force(problem, solution)[1],
+        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
+        "theta_L_order": estimates[1][1], "theta_S_error": estimates[2][0],
+        "laplace_pressure_error": estimates[3][0], "measure_distance": ell,
+    }
+    shift = np.array([case.half_width, 0.0])       # drop-centred: the axis at x = 0
+    return values, _interface_profiles(cap.cap + shift, P[problem.c::-1] + shift,
+                                       P[problem.c:] + shift)
+
+
+def _elastic_solve(case, resolution, deadline, progress, label, near=None):
+    """``(problem, solution)`` of ``case`` at ``resolution``: by continuation from the rigid
+    state, or, given ``near = (problem, z)`` (its solution at another resolution), by
+    Newton from that state (:func:`wetsim.numerics.continuation.solve_near`)."""
+    if case.drop is not None:
+        problem = elastic_drop.elastic_drop(case.theta_Y, case.gamma_SV, case.half_width,
+                                            case.softness, case.h_over_a, resolution)
+    else:
+        problem = ElasticProblem.wedge(case.theta_Y, case.gamma_SV, case.softness,
+                                       case.h_over_a, resolution, transmission=case.transmission,
+                                 horizontal_displacement=case.substrate.horizontal_displacement)
+    report = None if progress is None else (lambda step: progress(label, step))
+    if near is not None:
+        return problem, solve_near(problem, case.softness, *near, deadline=deadline,
+                                   progress=report)
+    return problem, solve_with_continuation(problem, case.softness, deadline=deadline,
+                                            progress=report)
+
+
+def _lens(case, resolution, deadline, near=None):
+    """``(problem, solution)``: Newton from Neumann's straight rays, or, given
+    ``near = (problem, solution)`` at another resolution, from that solution resampled."""
+    problem = LensProblem(case.theta_Y, case.gamma_SV, resolution)
+    start = None if near is None else problem.sampled(near[0], near[1].z)
+    return problem, problem.solve(start, deadline)
+
+
+def solve_dft_lens(case, deadline=None):
+    """Sharp-kink DFT liquid lens (wetsim.physics.lens): the three interfaces free.
+
+    The far-field angles are those of the far rays; the angles at a, at the
+    corner scale and the microscopic ones are measured as on a solid.  Their
+    discretisation errors come by Richardson from solves at 2 and 4 times the
+    spacing, each from the solution resampled on its nodes.
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    problem, lens, (_, coarse), (_, coarser) = _solved_with_estimates(_lens, case, deadline)
+    ell = case.measure_distance
+
+    def measured(result):
+        """Far theta_L, theta_S, and theta_L, theta_S at a and at the corner scale."""
+        if not (result and result.converged):
+            return (math.nan,) * 6
+        return (*result.far_angles(), *result.chord_angles(ell)[:2],
+                *result.chord_angles(CORNER_DISTANCE, CORNER_DISTANCE / 2)[:2])
+
+    at_a = lens.chord_angles(ell)
+    corner = lens.chord_angles(CORNER_DISTANCE, CORNER_DISTANCE / 2)
+    theta_L_far, theta_S_far = lens.far_angles()
+    micro = lens.micro_angles()
+    values = {
+        "theta_L": at_a[0], "theta_S": at_a[1], "theta_SL": at_a[2], "theta_SV": at_a[3],
+        "theta_L_far": theta_L_far, "theta_S_far": theta_S_far,
+        "theta_micro": micro[0], "theta_micro_substrate": micro[1],
+        "theta_micro_vapour": micro[2],
+        **dict(zip(CORNER_ANGLES, corner)), "corner_distance": CORNER_DISTANCE,
+        **{f"{name}_curved_length": lens.curved_length(name, problem.steps)
+           for name in ("lv", "wet", "dry")},
+        "measure_distance": ell, **_resolution_values(resolution, len(lens.nodes["lv"])),
+    }
+    estimates = [_richardson_error(*triple)
+                 for triple in zip(measured(lens), measured(coarse), measured(coarser))]
+    for name, (error, _) in zip(("theta_L_far_error", "theta_S_far_error", "theta_L_error",
+                                 "theta_S_error", "theta_L_at_corner_error",
+                                 "theta_S_at_corner_error"), estimates):
+        values[name] = error
+    values["theta_L_order"] = estimates[2][1]
+    profiles = _interface_profiles(lens.nodes["lv"], lens.nodes["wet"], lens.nodes["dry"])
+    status, reason = _status(lens, coarse, resolution, lambda result: "lens Newton")
+    return CaseResult(case, values, converged=status == "converged", residual=lens.residual,
+                      iterations=lens.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe() + "; three free interfaces",
+                      profiles=profiles, status=status, reason=reason)
+
+
+def _drop(case, resolution, deadline, near=None):
+    """``(problem, solution)``: Newton from Young's circle, or, given ``near = (problem,
+    solution)`` at another resolution, from that solution resampled."""
+    problem = DropProblem(case.theta_Y, case.gamma_SV, case.half_width, resolution)
+    start = None if near is None else problem.sampled(near[0], near[1].z)
+    return problem, problem.solve(start, deadline)
+
+
+def solve_dft_drop(case, deadline=None):
+    """Sharp-kink DFT drop of half-width R on a rigid flat solid (wetsim.physics.drop).
+
+    The apparent angle, the angle at ``measure_distance`` and the Laplace pressure carry
+    Richardson errors from solves at 2 and 4 times the spacing, each from the solution
+    resampled on its nodes.
+    """
+    start = time.perf_counter()
+    resolution = case.resolution
+    problem, drop, (coarse_problem, coarse), (coarser_problem, coarser) = (
+        _solved_with_estimates(_drop, case, deadline))
+    ell = case.measure_distance
+
+    def measured(problem, result):
+        """theta_macro, theta_L at ell, dp (NaN where the solve failed)."""
+        if not (result and result.converged):
+            return (math.nan,) * 3
+        return (problem.macro(result)[0], problem.local_angle(result, ell),
+                result.laplace_pressure)
+
+    theta_macro, radius = problem.macro(drop)
+    estimates = [_richardson_error(*triple) for triple in zip(
+        measured(problem, drop), measured(coarse_problem, coarse),
+        measured(coarser_problem, coarser))]
+    values = {
+        "theta_L": problem.local_angle(drop, ell), "theta_S": math.pi, "theta_SL": 0.0,
+        "theta_SV": 0.0, "theta_micro": problem.micro_angle(drop), "theta_macro": theta_macro,
+        "macro_radius": radius, "laplace_pressure": drop.laplace_pressure,
+        "apex_height": float(drop.cap[-1, 1]), "drop_area": problem.area(drop),
+        "f_z": problem.solid_force(drop)[1],
+        "theta_macro_error": estimates[0][0], "theta_L_error": estimates[1][0],
+        "theta_L_order": estimates[1][1], "laplace_pressure_error": estimates[2][0],
+        "measure_distance": ell, **_resolution_values(resolution, len(drop.cap)),
+    }
+    R = case.half_width
+    cap = drop.cap + np.array([R, 0.0])           # drop-centred: the axis at x = 0
+    extent = resolution.extent
+    profiles = _interface_profiles(cap, np.array([[R, 0.0], [0.0, 0.0]]),
+                                   np.array([[R, 0.0], [R + extent, 0.0]]))
+    status, reason = _status(drop, coarse, resolution, lambda result: "drop Newton")
+    return CaseResult(case, values, converged=status == "converged", residual=drop.residual,
+                      iterations=drop.iterations, wall_time=time.perf_counter() - start,
+                      resolution=resolution.describe() + f"; a drop, {len(drop.cap)} cap nodes",
+                      profiles=profiles, status=status, reason=reason)
+
+
+@dataclass(frozen=True)
+class Solver:
+    """A solver of cases: ``solve(case, deadline, progress)``, and the modules whose source
+    (with every wetsim module they import) its code hash covers
+    (:func:`wetsim.io.provenance.code_hash`), so that a change of that code reruns exactly
+    the cases it solves."""
+
+    solve: object
+    sources: tuple
+
+
+#: The one registry of solvers: which function solves a case (:func:`solver_name`) and which
+#: source its code hash covers.
+SOLVERS = {
+    "analytic": Solver(lambda case, deadline, progress: solve_analytic(case),
+                       ("wetsim.physics.wedge",)),
+    "dft_rigid": Solver(lambda case, deadline, progress: solve_dft_rigid(case, deadline),
+                        ("wetsim.physics.rigid_wedge", "wetsim.physics.stress",
+                         "wetsim.numerics.geometry", "wetsim.cases.resolution")),
+    "dft_elastic": Solver(solve_dft_elastic,
+                          ("wetsim.physics.elastic", "wetsim.numerics.continuation",
+                           "wetsim.kernels.layer", "wetsim.physics.transmission",
+                           "wetsim.physics.interface", "wetsim.physics.stress",
+                           "wetsim.numerics.geometry", "wetsim.cases.resolution")),
+    "dft_lens": Solver(lambda case, deadline, progress: solve_dft_lens(case, deadline),
+                       ("wetsim.physics.lens", "wetsim.numerics.assembly",
+                        "wetsim.physics.interface", "wetsim.physics.stress",
+                        "wetsim.numerics.geometry", "wetsim.cases.resolution")),
+    "dft_drop": Solver(lambda case, deadline, progress: solve_dft_drop(case, deadline),
+                       ("wetsim.physics.drop", "wetsim.numerics.assembly",
+                        "wetsim.physics.interface", "wetsim.numerics.geometry",
+                        "wetsim.cases.resolution")),
+    "dft_elastic_drop": Solver(solve_dft_elastic,
+                               ("wetsim.physics.elastic_drop", "wetsim.physics.drop",
+                                "wetsim.physics.elastic",
+                                "wetsim.numerics.continuation", "wetsim.kernels.layer",
+                                "wetsim.physics.interface", "wetsim.numerics.geometry",
+                                "wetsim.cases.resolution")),
+}
+
+
+def solver_name(case):
+    """The key of :data:`SOLVERS` that solves ``case``: the analytic model; the DFT on a
+    liquid (the lens), on a rigid solid or at zero softness (a wedge or a drop), or on the
+    elastic layer (a wedge or a drop)."""
+    if case.model == "analytic":
+        return "analytic"
+    if case.substrate.kind == "liquid":
+        return "dft_lens"
+    if case.substrate.kind == "rigid" or case.softness == 0.0:
+        return "dft_rigid" if case.drop is None else "dft_drop"
+    return "dft_elastic" if case.drop is None else "dft_elastic_drop"
+
+
+@functools.cache
+def _blas_controller():
+    """The process's thread pools, found once (a search of the loaded libraries, ~5 ms)."""
+    return ThreadpoolController()
+
+
+def solve_case(case, time_limit=None, progress=None):
+    """Solve ``case`` (a validated :class:`wetsim.cases.case.Case`), never raising.
+
+    ``time_limit`` (s) stops the DFT solvers with ``status = "time_limit"``;
+    ``progress(label, step)`` hears of every continuation step of a coupled
+    case (:func:`solve_dft_elastic`).
+    An exception inside a solver is a failed case (``status = "error"``,
+    its traceback in ``reason``), so that one case never stops a study.
+    """
+    start = time.perf_counter()
+    try:
+        solver = SOLVERS[solver_name(case)]
+        if case.model == "analytic":
+            return solver.solve(case, None, None)
+        with _blas_controller().limit(limits=BLAS_THREADS, user_api="blas"):
+            return solver.solve(case, None if time_limit is None else start + time_limit,
+                                progress)
+    except Exception as error:   # noqa: BLE001 (any failure of the numerics is reported)
+        angles = dict.fromkeys(("theta_L", "theta_S", "theta_SL", "theta_SV"), math.nan)
+        return CaseResult(case, angles, converged=False, residual=math.nan, iterations=0,
+                          wall_time=time.perf_counter() - start,
+                          resolution=case.resolution.describe(), status="error",
+                          reason=f"{type(error).__name__}: {error}\n{traceback.format_exc()}")

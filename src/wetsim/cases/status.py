@@ -1,0 +1,18 @@
+"""How a solve ends: the ``status`` of every case (a CF flag in its file).
+
+``converged``, or why not: a stop of Newton's method (:mod:`wetsim.numerics.newton`),
+the continuation's (``continuation_stalled``: its step fell below the
+smallest one, or it took its largest number of steps), or ``error`` (an
+exception inside a solver, its traceback in the case's ``reason``).
+"""
+
+#: Why Newton's method stopped.
+NEWTON_STOPS = ("converged", "max_iterations", "singular_jacobian", "non_finite", "stagnation",
+                "time_limit")
+#: Every status a case can end with (the index is the flag value in a file).
+STATUSES = (*NEWTON_STOPS, "continuation_stalled", "error")
+
+#: Linear elasticity assumes small displacement gradients: a case whose
+#: largest |du/dx| on the surface exceeds this carries a ``warning`` (and is
+#: drawn hollow).
+LINEAR_ELASTICITY_LIMIT = 1.0

@@ -1,0 +1,44 @@
+"""Outputs: the figures and tables of the paper and of the studies, with their captions.
+
+One module per output, named as the output is in ``config/config.yaml`` (``figures:``,
+``tables:``): it holds the output's computation, its drawing and its caption, so adding
+an output is one module here plus its config entry.  The package is the registry:
+:func:`output` imports ``wetsim.outputs.<name>``, :func:`names` lists the modules of a
+kind.  A module is
+
+* a table when it defines ``table(datasets) -> (columns, rows)`` (written as CSV,
+  Markdown and HTML by :mod:`wetsim.outputs.common`) and
+  ``table_caption(table, studies) -> str``;
+* a figure when it defines ``draw(datasets, cases, paths)`` (``cases``: the opened case
+  files of the figure's studies, empty unless ``READS_CASE_FILES``; ``paths``: the PDF
+  and PNG), ``figure_caption(datasets) -> str`` and ``READS_CASE_FILES``;
+
+or both (``double_transition``).  ``datasets`` are the opened study datasets the config
+names; a caption is reStructuredText, one paragraph a line.  A figure's caption may quote
+a table's comparison by importing that table's module (its rerun trigger, the source
+hash of the module and of what it imports, then covers both).
+
+Helpers, no outputs: ``common`` (the selection of cases, the files of a table, the words
+of the captions) and ``style`` (the figures' markers and saving).  ``accuracy_cost`` holds
+the two tables and the figure of the rule of that name, drawn from the rungs of the
+``convergence`` section rather than from study datasets.
+
+May import: :mod:`wetsim.io` and the layers below, matplotlib.
+"""
+
+import importlib
+import pkgutil
+
+#: What makes a module an output of each kind.
+KINDS = {"figure": "draw", "table": "table"}
+
+
+def output(name):
+    """The module of the output ``name``: ``wetsim.outputs.<name>``."""
+    return importlib.import_module(f"{__name__}.{name}")
+
+
+def names(kind):
+    """The names of the outputs of ``kind`` (``figure`` or ``table``), sorted."""
+    return sorted(module.name for module in pkgutil.iter_modules(__path__)
+                  if hasattr(output(module.name), KINDS[kind]))

@@ -1,0 +1,63 @@
+"""What accuracy costs in time: the convergence ladders of the accuracy-cost study.
+
+Each representative case is solved on a ladder of values of one resolution
+knob, the others at the ``default`` preset (:func:`wetsim.studies.grid.expand_convergence`).
+Along a ladder the knob's small parameter ``h`` (:func:`ladder_step`)
+shrinks by a constant ratio ``r``; the knob's reference is extrapolated
+from the two finest rungs (Richardson, with the order observed on the
+three finest, or 2 on a two-rung ladder, :func:`extrapolate`):
+
+    f_ref = f_n + (f_n - f_{n-1}) / (r^p - 1).
+
+The knobs' errors add up to first order over the independent knobs
+(:data:`SPACING_KNOBS`, :data:`OTHER_KNOBS`); ``refinement`` moves the three
+spacing knobs at once.  The rungs that no other beats in both time and error
+are the Pareto front (:func:`pareto_front`).  The table of the rungs against
+their reference, the presets the ladders propose and the figure are the
+output ``wetsim.outputs.accuracy_cost``.
+"""
+
+import math
+
+import numpy as np
+
+#: Knobs whose corrections add up to the case's reference; refinement moves the
+#: spacing knobs together.
+SPACING_KNOBS = ("spacing_at_line", "growth_ratio", "solid_growth_ratio")
+OTHER_KNOBS = ("extent", "dft_extent", "tolerance")
+#: Bounds of the observed order of a ladder (noise at round-off gives any number).
+ORDER_RANGE = (0.5, 4.0)
+
+
+def ladder_step(knob, value):
+    """The small parameter of a ladder: the spacing, ratio - 1, 1/extent, the tolerance,
+    1/refinement factor."""
+    if knob in ("growth_ratio", "solid_growth_ratio"):
+        return value - 1.0
+    if knob in ("extent", "dft_extent", "refinement"):
+        return 1.0 / value
+    return value
+
+
+def extrapolate(steps, values):
+    """Reference value of a ladder (steps shrinking by a constant ratio), and the order used."""
+    order = np.argsort(steps)[::-1]
+    h = np.asarray(steps, float)[order]
+    f = np.asarray(values, float)[order]
+    ratio = h[-2] / h[-1]
+    p = 2.0
+    if len(f) >= 3 and f[-1] != f[-2] and f[-2] != f[-3]:
+        p = math.log(abs(f[-3] - f[-2]) / abs(f[-2] - f[-1])) / math.log(ratio)
+        p = min(max(p, ORDER_RANGE[0]), ORDER_RANGE[1])
+    return f[-1] + (f[-1] - f[-2]) / (ratio ** p - 1.0), p
+
+
+def pareto_front(seconds, errors):
+    """Mask of the points that no other point beats in both time and error."""
+    seconds, errors = np.asarray(seconds, float), np.asarray(errors, float)
+    front = np.zeros(len(seconds), bool)
+    for i in range(len(seconds)):
+        better = (seconds <= seconds[i]) & (errors <= errors[i]) & (
+            (seconds < seconds[i]) | (errors < errors[i]))
+        front[i] = np.isfinite(errors[i]) and not better.any()
+    return front
