@@ -1,6 +1,6 @@
 """This tree against a previous release, side by side in one run (not a test).
 
-    python benchmarks/bench_release.py --release-src /tmp/old/src [--repeats 3]
+    python -m benchmarks.bench_release --release-src /tmp/old/src [--repeats 3] [--quick] [--output-dir DIR]
 
 ``--release-src`` is the ``src`` folder of a checkout of the release (for instance
 ``git worktree add /tmp/old v0.3.0``).  Each case is solved by ``solve_case`` twice in a
@@ -10,25 +10,30 @@ solves (the first includes loading the compiled kernels from the cache, as in a
 pipeline job; the second is the solve alone, which the ratio and the targets use),
 the angles and their error estimates, so both the speed ratio and the change of
 the results are measured.
-Writes ``results/benchmarks/release.{json,md}`` with the machine, the versions and the
-load.
+Writes ``release.json`` and ``.md`` with the machine, the versions and the load
+(``--quick``: the rigid case only, one repeat; ``release_quick.*``).
 """
 
-import argparse
 import json
 import os
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
+from benchmarks.harness import (
+    ROOT,
+    busy_lines,
+    cpu_busy_fraction,
+    machine,
+    machine_line,
+    markdown_table,
+    parser,
+    stem,
+    timestamp,
+    write_record,
+)
 
-from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
-
-OUT = ROOT / "results" / "benchmarks"
 THIS_SRC = ROOT / "src"
 
 CASES = {
@@ -47,8 +52,8 @@ TARGETS = dict(zip(CASES, (0.1, 1.0, 1.5, 4.0)))
 
 CHILD = """
 import json, sys, time
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.solver import solve_case
 import wetsim
 case = case_from_mapping(json.loads(sys.argv[1]))
 times = []
@@ -71,19 +76,23 @@ def solve(src, mapping):
     return json.loads(proc.stdout.splitlines()[-1])
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--release-src", type=Path, required=True)
-    parser.add_argument("--repeats", type=int, default=3)
-    args = parser.parse_args()
+def main(argv=None):
+    arguments = parser(__doc__)
+    arguments.add_argument("--release-src", type=Path, required=True,
+                           help="the src folder of a checkout of the release")
+    arguments.add_argument("--repeats", type=int, default=3)
+    args = arguments.parse_args(argv)
+    cases = dict(list(CASES.items())[:1]) if args.quick else CASES
+    repeats = 1 if args.quick else args.repeats
     versions = {"release": args.release_src, "this tree": THIS_SRC}
+    load_before = list(os.getloadavg())
     busy_before = cpu_busy_fraction()
     rows = []
-    for name, mapping in CASES.items():
+    for name, mapping in cases.items():
         for src in versions.values():
             solve(src, mapping)                       # warm-up: numba's cache
         samples = {label: [] for label in versions}
-        for _ in range(args.repeats):
+        for _ in range(repeats):
             for label, src in versions.items():
                 samples[label].append(solve(src, mapping))
         old, new = samples["release"], samples["this tree"]
@@ -99,18 +108,14 @@ def main():
         rows.append(row)
         print(name, f"{row['ratio']:.2f}x", row["release_s"], row["this_s"], flush=True)
     busy_after = cpu_busy_fraction()
-    record = {"machine": machine(), "date": time.strftime("%Y-%m-%d %H:%M %Z"),
-              "load_average": os.getloadavg(), "busy_fraction_before": busy_before,
+    record = {"benchmark": "release", "timestamp": timestamp(), "machine": machine(),
+              "load_average_at_start": load_before, "busy_fraction_before": busy_before,
               "busy_fraction_after": busy_after, "release_src": str(args.release_src),
               "rows": rows}
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "release.json").write_text(json.dumps(record, indent=2))
     lines = ["# This tree against a previous release, side by side", "",
-             f"{record['date']}; {record['machine']['cpu_model']}, nproc "
-             f"{record['machine']['nproc']}; load average {record['load_average'][0]:.2f}; "
-             f"solve_case in a child process per solve, versions alternating, after a "
-             f"warm-up solve each; release {rows[0]['release_version']} from "
-             f"{args.release_src}.", ""]
+             machine_line(record) + " solve_case in a child process per solve, versions "
+             f"alternating, after a warm-up solve each; release {rows[0]['release_version']} "
+             f"from {args.release_src}.", ""]
     lines += busy_lines(busy_before, busy_after)
     lines += markdown_table(
         ["case", "release (s)", "this tree (s)", "speed-up (medians)", "target (s)",
@@ -127,8 +132,9 @@ def main():
           f"{r['delta_theta_L_error']:.1e}, {r['delta_theta_S_error']:.1e}",
           ", ".join(r["status"])]
          for r in rows])
-    (OUT / "release.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    report = "\n".join(lines) + "\n"
+    print(report)
+    write_record(args.output_dir, stem("release", args.quick), record, report)
 
 
 if __name__ == "__main__":

@@ -1,21 +1,20 @@
 """How the cost of the DFT solvers grows with the node count.
 
-    .venv/bin/python benchmarks/bench_scaling.py            # about 1 minute on 2 cores
-    .venv/bin/python benchmarks/bench_scaling.py --quick    # fast preset ladder, fewer repeats
+    python -m benchmarks.bench_scaling [--quick] [--output-dir DIR]   # about 1 minute on 2 cores
 
 The 'default' preset refined by the factors 0.25, 0.5, 1, 2
 (``Resolution.refined``: spacings divided by the factor, so the node count
 doubles from one rung to the next; 1 is 'default', 2 is 'accurate').  At
 every rung:
 
-* the rigid flat case (``LiquidInterface(0.96, SolidShape.wedge(pi), ...)``):
+* the rigid flat case (``RigidWedgeProblem(0.96, SolidShape.wedge(pi), ...)``):
   one residual and one Jacobian at the converged angles, and the whole
   solve from ``straight(0.96)``;
 * the coupled case, normal transmission, theta_Y 0.96, gamma_SV 1,
   softness 10, h/a 1000: one residual and one Jacobian at the converged
   state, one LU of the corrector's bordered Jacobian (``scipy lu_factor``)
   back to back and right after the Jacobian's numba kernels (as in Newton,
-  where the two thread pools meet), and the whole solve (``CoupledProblem``
+  where the two thread pools meet), and the whole solve (``ElasticProblem``
   set-up and ``solve_with_continuation`` from the rigid state;
   ``solve_case`` adds the error-estimate solves at 2h and 4h), with its
   numbers of residuals, Jacobians and LU factorisations.
@@ -24,23 +23,18 @@ The per-call times are sampled round-robin over the rungs (7 samples of
 each; batches of about 0.15 s), so that a slow spell of the machine hits
 every rung alike, and summarised by their minimum (other jobs only ever
 add time) and median.  The exponent of each quantity is the least-squares
-slope of log(minimum time) against log(unknowns).  Writes
-``results/benchmarks/scaling.csv``, ``scaling.json`` (every sample),
-``scaling.md`` and the log-log plot ``scaling.png``.  It runs with one
+slope of log(minimum time) against log(unknowns).  Writes ``scaling.csv`` and
+``scaling_table.md`` (one row per case, rung and quantity), ``scaling.json`` (every
+sample), ``scaling.md`` and the log-log plot ``scaling.png`` (``--quick``: the 'fast'
+preset refined by 0.5 and 1, two samples; ``scaling_quick.*``).  It runs with one
 OpenBLAS thread unless ``OPENBLAS_NUM_THREADS`` is set (``=2`` gives the
 OpenBLAS default on 2 cores; the files are then ``scaling_openblas<n>.*``).
 """
 
-import argparse
-import csv
-import datetime
-import json
 import math
 import os
 import statistics
-import sys
 import time
-from pathlib import Path
 
 #: One OpenBLAS thread unless the caller sets OPENBLAS_NUM_THREADS (before numpy loads
 #: OpenBLAS): with its default, one thread per core, every timing depends on what ran just
@@ -48,23 +42,32 @@ from pathlib import Path
 #: profile_coupled.md), and the exponents mean nothing.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-OUT = ROOT / "results" / "benchmarks"
-sys.path.insert(0, str(HERE))
-
 import numpy as np  # noqa: E402
 from scipy.linalg import lu_factor  # noqa: E402
 
-from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
-from numpy_reference import uncached  # noqa: E402
-from tracing import Tracer  # noqa: E402
-
-from wetsim import newton  # noqa: E402
-from wetsim.continuation import softness_derivative, solve_with_continuation  # noqa: E402
-from wetsim.coupled import CoupledProblem  # noqa: E402
-from wetsim.interface import LiquidInterface, SolidShape  # noqa: E402
-from wetsim.resolution import PRESETS  # noqa: E402
+from benchmarks.harness import (  # noqa: E402
+    batch_size,
+    busy_lines,
+    cpu_busy_fraction,
+    fmt,
+    machine,
+    machine_line,
+    markdown_table,
+    parser,
+    sample,
+    stem,
+    timestamp,
+    write_record,
+    write_table,
+)
+from benchmarks.numpy_reference import uncached  # noqa: E402
+from benchmarks.tracing import Tracer  # noqa: E402
+from wetsim.cases.resolution import PRESETS  # noqa: E402
+from wetsim.numerics import newton  # noqa: E402
+from wetsim.numerics.continuation import softness_derivative, solve_with_continuation  # noqa: E402
+from wetsim.physics.elastic import ElasticProblem  # noqa: E402
+from wetsim.physics.interface import SolidShape  # noqa: E402
+from wetsim.physics.rigid_wedge import RigidWedgeProblem  # noqa: E402
 
 THETA_Y = 0.96
 SOFTNESS = 10.0
@@ -82,23 +85,9 @@ def summarise(wall, cpu, batch):
             "cpu_median_s": statistics.median(cpu), "cpu_min_s": min(cpu), "batch": batch}
 
 
-def batch_for(call, budget):
-    start = time.perf_counter()
-    call()
-    return max(1, int(budget / max(time.perf_counter() - start, 1e-9)))
-
-
-def sample(call, batch):
-    """Wall and CPU seconds per call of one batch."""
-    w, c = time.perf_counter(), time.process_time()
-    for _ in range(batch):
-        call()
-    return (time.perf_counter() - w) / batch, (time.process_time() - c) / batch
-
-
 def rigid_setup(resolution, solve_samples):
     """The flat rigid problem, its converged angles and the whole solve's timings."""
-    problem = LiquidInterface(THETA_Y, SolidShape.wedge(math.pi), resolution)
+    problem = RigidWedgeProblem(THETA_Y, SolidShape.wedge(math.pi), resolution)
     start = problem.straight(THETA_Y)
     solution = problem.solve(start)
     assert solution.converged, solution.stop
@@ -116,11 +105,11 @@ def rigid_setup(resolution, solve_samples):
 def coupled_solve(resolution):
     """Set-up and continuation of the coupled case, with its counts."""
     with Tracer() as tracer:
-        tracer.wrap(CoupledProblem, "residual", "residual")
-        tracer.wrap(CoupledProblem, "jacobian", "jacobian")
+        tracer.wrap(ElasticProblem, "residual", "residual")
+        tracer.wrap(ElasticProblem, "jacobian", "jacobian")
         tracer.wrap(newton, "lu_factor", "lu_factor")
         start, cpu = time.perf_counter(), time.process_time()
-        problem = CoupledProblem(THETA_Y, 1.0, SOFTNESS, H_OVER_A, resolution)
+        problem = ElasticProblem.wedge(THETA_Y, 1.0, SOFTNESS, H_OVER_A, resolution)
         solution = solve_with_continuation(problem, SOFTNESS)
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     assert solution.converged, solution.stop
@@ -170,7 +159,7 @@ def coupled_setup(resolution, solve_samples):
 def interleaved(rungs_calls, rounds, budget):
     """Round-robin over the rungs and quantities: ``rounds`` samples of each, so that a slow
     spell of the machine hits every rung alike; returns per rung and quantity the summary."""
-    batches = [{q: (1 if q in ("jacobian", "lu_after_jacobian") else batch_for(call, budget))
+    batches = [{q: (1 if q in ("jacobian", "lu_after_jacobian") else batch_size(call, budget))
                 for q, call in calls.items()} for calls in rungs_calls]
     wall = [{q: [] for q in calls} for calls in rungs_calls]
     cpu = [{q: [] for q in calls} for calls in rungs_calls]
@@ -232,26 +221,15 @@ def plot(rungs, exponents, path, preset):
     plt.close(fig)
 
 
-def fmt(seconds):
-    return f"{seconds * 1e3:.1f} ms" if seconds < 1 else f"{seconds:.2f} s"
-
-
 def cell(entry):
     """``min (median)`` of a timing."""
     return f"{fmt(entry['min_s'])} ({fmt(entry['median_s'])})"
 
 
 def markdown(record):
-    m = record["machine"]
     rungs, exps = record["rungs"], record["exponents"]
     lines = ["# Scaling with the node count", "",
-             f"{record['timestamp']}; {m['cpu_model']}, nproc {m['nproc']}, numba "
-             f"{m['numba_version']} ({m['numba_threads']} threads, {m['numba_threading_layer']}), "
-             f"numpy {m['numpy_version']}, OPENBLAS_NUM_THREADS "
-             f"{record['openblas_num_threads_env'] or 'unset'}; load average "
-             f"{record['load_average_at_start'][0]:.2f} at start, "
-             f"{m['load_average_1_5_15'][0]:.2f} at end (1 min); total {record['total_run_s']:.0f} s."
-             f" Preset '{record['preset']}' refined by each factor. Per-call times: "
+             machine_line(record) + f" Total {record['total_run_s']:.0f} s. Preset '{record['preset']}' refined by each factor. Per-call times: "
              f"{record['rounds']} samples each, taken round-robin over the rungs; whole solves: "
              f"2 samples (1 at factors above 1). Cells are the minimum over the samples (median "
              f"in brackets); other jobs only ever add time, so the exponents are fitted to the "
@@ -301,15 +279,11 @@ def markdown(record):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true",
-                        help="'fast' preset refined by 0.5, 1, 2; fewer repeats (smoke test)")
-    args = parser.parse_args(argv)
+    args = parser(__doc__).parse_args(argv)
     preset = "fast" if args.quick else "default"
-    factors = (0.5, 1.0, 2.0) if args.quick else FACTORS
-    budget = 0.05 if args.quick else 0.15
-    rounds = 3 if args.quick else 7
-    OUT.mkdir(parents=True, exist_ok=True)
+    factors = (0.5, 1.0) if args.quick else FACTORS
+    budget = 0.02 if args.quick else 0.15
+    rounds = 2 if args.quick else 7
 
     load_before = list(os.getloadavg())
     # compile / load the numba cache
@@ -321,7 +295,7 @@ def main(argv=None):
         resolution = PRESETS[preset].refined(factor)
         rung = {"factor": factor, "spacing_at_line": resolution.spacing_at_line,
                 "load_average_1min": os.getloadavg()[0]}
-        rung["rigid"], calls = rigid_setup(resolution, 3)
+        rung["rigid"], calls = rigid_setup(resolution, 1 if args.quick else 3)
         rigid_calls.append(calls)
         rung["coupled"], calls = coupled_setup(resolution, 1 if factor > 1 or args.quick else 2)
         coupled_calls.append(calls)
@@ -341,41 +315,42 @@ def main(argv=None):
     cpu_exponents = {kind: {q: exponent([r[kind]["unknowns"] for r in rungs],
                                         [r[kind][q]["cpu_min_s"] for r in rungs])
                             for q in QUANTITIES[kind]} for kind in QUANTITIES}
-    record = {"benchmark": "scaling",
-              "timestamp": datetime.datetime.now(datetime.timezone.utc).isoformat(
-                  timespec="seconds"),
+    record = {"benchmark": "scaling", "timestamp": timestamp(),
               "machine": machine(), "load_average_at_start": load_before,
-              "openblas_num_threads_env": os.environ.get("OPENBLAS_NUM_THREADS"),
               "busy_fraction_before": busy_before, "busy_fraction_after": busy_after,
               "preset": preset, "factors": list(factors), "rounds": rounds, "rungs": rungs,
-              "exponents": exponents, "cpu_exponents": cpu_exponents, "total_run_s": time.perf_counter() - begin}
-    stem = "scaling_quick" if args.quick else "scaling"
-    if os.environ["OPENBLAS_NUM_THREADS"] != "1":
-        stem += f"_openblas{os.environ['OPENBLAS_NUM_THREADS']}"
-    (OUT / f"{stem}.json").write_text(json.dumps(record, indent=2) + "\n")
-    with open(OUT / f"{stem}.csv", "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(["case", "factor", "spacing_at_line", "interface_nodes", "solid_nodes",
-                         "unknowns", "quantity", "min_s", "median_s", "cpu_min_s", "samples",
-                         "batch", "exponent", "residual_calls", "jacobian_calls", "lu_calls",
-                         "continuation_steps"])
-        for rung in rungs:
-            for kind in QUANTITIES:
-                r = rung[kind]
-                for q in QUANTITIES[kind]:
-                    writer.writerow([kind, rung["factor"], rung["spacing_at_line"],
-                                     r["interface_nodes"], r["solid_nodes"], r["unknowns"], q,
-                                     f"{r[q]['min_s']:.6g}", f"{r[q]['median_s']:.6g}",
-                                     f"{r[q]['cpu_min_s']:.6g}", len(r[q]["samples_s"]),
-                                     r[q]["batch"], f"{exponents[kind][q]:.3f}",
-                                     r.get("residual_calls", ""), r.get("jacobian_calls", ""),
-                                     r.get("lu_calls", ""), r.get("continuation_steps", "")])
-    plot(rungs, exponents, OUT / f"{stem}.png", preset)
-    text = markdown(record)
-    text = text.replace("(scaling.png)", f"({stem}.png)")
-    (OUT / f"{stem}.md").write_text(text)
-    print(text)
-    print(f"wrote {OUT / stem}.csv, .json, .md and .png ({record['total_run_s']:.0f} s)")
+              "exponents": exponents, "cpu_exponents": cpu_exponents,
+              "total_run_s": time.perf_counter() - begin}
+    name = stem("scaling", args.quick, blas_default="1")
+    write_table(args.output_dir, f"{name}_table", table(rungs, exponents))
+    args.output_dir.mkdir(parents=True, exist_ok=True)
+    plot(rungs, exponents, args.output_dir / f"{name}.png", preset)
+    report = markdown(record).replace("(scaling.png)", f"({name}.png)")
+    print(report)
+    write_record(args.output_dir, name, record, report)
+
+
+def table(rungs, exponents):
+    """``(columns, rows)``: one row per case, rung and quantity."""
+    columns = ["case", "factor", "spacing_at_line", "interface_nodes", "solid_nodes",
+               "unknowns", "quantity", "min_s", "median_s", "cpu_min_s", "samples", "batch",
+               "exponent", "residual_calls", "jacobian_calls", "lu_calls", "continuation_steps"]
+    rows = []
+    for rung in rungs:
+        for kind in QUANTITIES:
+            r = rung[kind]
+            for q in QUANTITIES[kind]:
+                rows.append({"case": kind, "factor": rung["factor"],
+                             "spacing_at_line": rung["spacing_at_line"],
+                             **{key: r[key] for key in ("interface_nodes", "solid_nodes",
+                                                        "unknowns")},
+                             "quantity": q, "min_s": r[q]["min_s"], "median_s": r[q]["median_s"],
+                             "cpu_min_s": r[q]["cpu_min_s"], "samples": len(r[q]["samples_s"]),
+                             "batch": r[q]["batch"], "exponent": exponents[kind][q],
+                             **{key: r.get(key, "") for key in (
+                                 "residual_calls", "jacobian_calls", "lu_calls",
+                                 "continuation_steps")}})
+    return columns, rows
 
 
 if __name__ == "__main__":

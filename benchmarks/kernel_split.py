@@ -1,4 +1,4 @@
-"""Where the time of one ``wetsim.domain._integral_kernel`` call goes (benchmark helper).
+"""Where the time of one ``wetsim.kernels.domain._integral_kernel`` call goes (benchmark helper).
 
 The kernel sums, over every (target, segment) pair, the outer pieces of the
 segment (``|t| >= t1``: the closed-form ``rho^-5`` tail, and the subtended
@@ -8,7 +8,7 @@ the inner piece (Gauss-Legendre of order up to ``domain.GAUSS_ORDER`` of ``g(rho
 each node an ``asin``-free ``sin``/``cos`` plus ``f`` by its 40-term series or
 its closed form).  "Outer only" is the kernel itself with an empty
 Gauss-Legendre rule; the two kernels here run the same loops with the same
-compiled helpers of :mod:`wetsim.domain` and the same fastmath flags but do
+compiled helpers of :mod:`wetsim.kernels.domain` and the same fastmath flags but do
 only the inner pieces, or only the loop and the local coordinates, so the cost
 of a call splits into those parts.  They are
 compiled on first use and cached by numba (``benchmarks/__pycache__``).
@@ -19,8 +19,9 @@ thread least) and summarised by the minimum over interleaved rounds.
 import numba
 import numpy as np
 
-from wetsim import domain
-from wetsim._jit import FASTMATH
+from benchmarks.harness import batch_size, sample
+from wetsim.kernels import domain
+from wetsim.kernels.jit import FASTMATH
 
 _local = domain._local
 _inner_radius = domain._inner_radius
@@ -87,7 +88,6 @@ def split(boundary, targets, rounds=7, budget=0.05, threads=1):
     """Seconds per call of the full kernel and of its parts (minimum over ``rounds``
     interleaved rounds of batches of about ``budget`` s each, with ``threads`` numba
     threads), pairs and pairs with an inner piece."""
-    import time
     start, tangent, s0, s1 = domain._segment_table(boundary)
     arc = domain._arc_at_infinity(boundary)
     targets = np.ascontiguousarray(np.asarray(targets, dtype=np.float64).reshape(-1, 2))
@@ -105,16 +105,11 @@ def split(boundary, targets, rounds=7, budget=0.05, threads=1):
         batches = {}
         for name, call in calls.items():
             call()                                  # compile / warm
-            begin = time.perf_counter()
-            call()
-            batches[name] = max(1, int(budget / max(time.perf_counter() - begin, 1e-7)))
+            batches[name] = batch_size(call, budget)
         best = dict.fromkeys(calls, float("inf"))
         for _ in range(rounds):
             for name, call in calls.items():
-                begin = time.perf_counter()
-                for _ in range(batches[name]):
-                    call()
-                best[name] = min(best[name], (time.perf_counter() - begin) / batches[name])
+                best[name] = min(best[name], sample(call, batches[name])[0])
     finally:
         numba.set_num_threads(original)
     return {"targets": len(targets), "segments": len(start), "pairs": len(targets) * len(start),

@@ -1,8 +1,8 @@
 """Plain NumPy reference for the domain integral and the interface residual (no numba).
 
-Computes the same quantity as :func:`wetsim.domain.domain_integral` with the
+Computes the same quantity as :func:`wetsim.kernels.domain.domain_integral` with the
 same algorithm and Gauss order, written from the mathematics of the
-:mod:`wetsim.domain` and :mod:`wetsim.potentials` docstrings, as whole-array
+:mod:`wetsim.kernels.domain` and :mod:`wetsim.kernels.potentials` docstrings, as whole-array
 operations over every (target, segment) pair at once:
 
     I_D(r) = P_inf Omega_1(r) - sum_outer d/2 int rho^-5 dt - sum_inner d int g(rho) dt,
@@ -21,7 +21,14 @@ Only the inner pieces that exist (``|d| < 1`` and an overlap with the
 chord) are sent to the quadrature, as one compressed array.
 
 This module exists to time the compiled kernels against an honest
-vectorised baseline and to cross-check them; it is not part of wetsim.
+vectorised baseline and to cross-check them; it is not part of wetsim.  Run as a
+benchmark of the coupled residual (numba against NumPy, 1 against 2 numba threads)::
+
+    python -m benchmarks.numpy_reference [--quick] [--output-dir DIR]
+
+It writes ``coupled_residual.json`` and ``.md`` (``--quick``: the 'fast' preset, two
+samples; ``coupled_residual_quick.*``) and runs with one OpenBLAS thread unless
+``OPENBLAS_NUM_THREADS`` is set (n != 1: files ``coupled_residual_openblas<n>.*``).
 """
 
 import math
@@ -32,9 +39,26 @@ if __name__ == "__main__":
     # numpy loads OpenBLAS; its default thread pool competes with numba's, profile_coupled.md)
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import numpy as np
+import numpy as np  # noqa: E402
 
-#: Same order as ``wetsim.domain.GAUSS_ORDER`` (checked by the benchmark).
+from benchmarks.harness import (  # noqa: E402
+    alternate,
+    alternate_threads,
+    batch_size,
+    busy_lines,
+    cpu_busy_fraction,
+    fmt,
+    machine,
+    machine_line,
+    markdown_table,
+    parser,
+    stem,
+    summary,
+    timestamp,
+    write_record,
+)
+
+#: Same order as ``wetsim.kernels.domain.GAUSS_ORDER`` (checked by the benchmark).
 GAUSS_ORDER = 16
 GL_NODES, GL_WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
 
@@ -138,7 +162,7 @@ def _tail(d, t):
 
 
 def domain_integral(boundary, targets, gauss=(GL_NODES, GL_WEIGHTS)):
-    """``I_D`` at ``targets`` (M, 2): same quantity as ``wetsim.domain.domain_integral``."""
+    """``I_D`` at ``targets`` (M, 2): same quantity as ``wetsim.kernels.domain.domain_integral``."""
     nodes, weights = gauss
     targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
     origin, tangent, s_lo, s_hi = segments(boundary)
@@ -199,7 +223,7 @@ def interface_nodes(problem, angles):
 
 
 def residual(problem, angles):
-    """``I_L + beta I_S - 8/3 + dp`` at the interface nodes of a ``LiquidInterface``."""
+    """``I_L + beta I_S - 8/3 + dp`` at the interface nodes of a ``RigidWedgeProblem``."""
     angles = np.asarray(angles, dtype=np.float64)
     lv = interface_nodes(problem, angles)
     far = np.array([math.cos(angles[-1]), math.sin(angles[-1])])
@@ -209,9 +233,9 @@ def residual(problem, angles):
             - FLAT_POTENTIAL + problem.dp)
 
 
-# -- coupled residual (wetsim.coupled.CoupledProblem.residual) -----------------
+# -- coupled residual (wetsim.physics.elastic.ElasticProblem.residual) -----------------
 #
-# Written from the formulas of the wetsim.coupled and wetsim.transmission
+# Written from the formulas of the wetsim.physics.elastic and wetsim.physics.transmission
 # docstrings.  Only the problem's set-up data are taken from the problem (node
 # abscissae, masks, the stress coefficients of eq. hap, the tensions, the
 # influence matrix G and the depth rule); every evaluation at a state is done
@@ -268,16 +292,17 @@ def unit_tangents(P):
 
 
 def coupled_residual(problem, z):
-    """``[R_L; R_S]`` of a ``wetsim.coupled.CoupledProblem`` at the unknowns ``z``.
+    """``[R_L; R_S]`` of a ``wetsim.physics.elastic.ElasticProblem`` at the unknowns ``z``.
 
     ``R_L = I_L + beta I_S - 8/3`` at the interface nodes and
     ``R_S = u / softness - G t`` at the solid nodes, ``t = -sigma (-Z', X')``
     (plus ``-d(F t)/dx`` with vectorial transmission).
     """
-    from wetsim.coupled import DEPTH_RULE
+    from wetsim.physics.elastic import DEPTH_RULE
 
     z = np.asarray(z, dtype=np.float64)
     na, ns, c, x = problem.n_angles, problem.n_solid, problem.c, problem.x
+    elastic_solid = problem.solid
     angles = z[:na]
     u = z[na:].reshape(2, ns).T
     P = np.column_stack([x + u[:, 0] if problem.horizontal_displacement else x, u[:, 1]])
@@ -285,7 +310,7 @@ def coupled_residual(problem, z):
     # interface nodes from the contact line P[c]; the liquid is bounded by the wet solid
     # (in along -x) and the interface (out along the far ray); the solid by the whole surface
     # (in along +x, out along -x)
-    steps = problem.free.steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])])
+    steps = problem.liquid.free.steps[:, None] * np.column_stack([np.cos(angles[:-1]), np.sin(angles[:-1])])
     lv = P[c] + np.vstack([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
     far = np.array([math.cos(angles[-1]), math.sin(angles[-1])])
     liquid = _Boundary(np.vstack([P[:c + 1], lv[1:]]), [-1.0, 0.0], far)
@@ -296,11 +321,11 @@ def coupled_residual(problem, z):
 
     # sigma: eq. (hap) on the field nodes, + tension * curvature on the continuum nodes
     sigma = np.zeros(ns)
-    points = P[problem.field]
-    sigma[problem.field] = (problem.c_L * domain_integral(liquid, points)
-                            + problem.c_S * domain_integral(solid, points) + problem.c_0)
-    j = np.flatnonzero(problem.laplace)
-    sigma[j] += problem.tension[j] * menger_curvature(P[j - 1], P[j], P[j + 1])
+    points = P[elastic_solid.field]
+    sigma[elastic_solid.field] = (elastic_solid.c_L * domain_integral(liquid, points)
+                            + elastic_solid.c_S * domain_integral(solid, points) + elastic_solid.c_0)
+    j = np.flatnonzero(elastic_solid.laplace)
+    sigma[j] += elastic_solid.tension[j] * menger_curvature(P[j - 1], P[j], P[j + 1])
     tangent = central_difference(P, x)
     traction = -sigma[:, None] * np.column_stack([-tangent[:, 1], tangent[:, 0]])
 
@@ -309,27 +334,18 @@ def coupled_residual(problem, z):
         tangents = unit_tangents(P)
         normals = np.column_stack([-tangents[:, 1], tangents[:, 0]])
         depths, weights = DEPTH_RULE
-        F = np.where(problem.wet, -2.0 * problem.beta, 0.0)
-        d = problem.depth
+        F = np.where(elastic_solid.wet, -2.0 * problem.beta, 0.0)
+        d = elastic_solid.depth
         targets = P[d, None, :] - depths[None, :, None] * normals[d, None, :]
         I_L = domain_integral_blocked(liquid, targets.reshape(-1, 2)).reshape(d.sum(), -1)
         F[d] = -problem.beta * (I_L @ weights)
         traction -= central_difference(F[:, None] * tangents, x)
 
-    r_S = u.T.ravel() / problem.softness - problem.G @ traction.T.ravel()
+    r_S = u.T.ravel() / problem.softness - elastic_solid.G @ traction.T.ravel()
     return np.concatenate([r_L, r_S])
 
 
 # -- benchmark of the coupled residual ---------------------------------------
-#
-#     .venv/bin/python benchmarks/numpy_reference.py [--quick]
-#
-# numba against this NumPy reference, and the numba residual on 1 and on 2
-# threads, for CoupledProblem.residual at the 'default' resolution (theta_Y
-# 0.96, gamma_SV 1, h/a 1000, softness 10), normal and vectorial
-# transmission.  Writes results/benchmarks/coupled_residual.json and .md.  Runs with
-# one OpenBLAS thread unless OPENBLAS_NUM_THREADS is set (n != 1: files
-# coupled_residual_openblas<n>.*).
 
 #: Largest |numba - numpy| allowed, relative to max(1, max |R|) of each block
 #: (R_L and R_S), before anything is timed.
@@ -339,7 +355,7 @@ COUPLED_AGREEMENT_TOL = 1e-12
 def uncached(problem, z):
     """``problem.residual`` at ``z`` computed in full at every call: the calls alternate
     between ``z`` and ``z`` moved by one ulp, since the problem keeps the fields of the
-    last state it saw (``CoupledProblem.fields``)."""
+    last state it saw (``ElasticProblem.fields``)."""
     states = [z, np.nextafter(z, np.inf)]
     calls = []
 
@@ -352,11 +368,11 @@ def uncached(problem, z):
 def _coupled_states(resolution):
     """Problems (normal, vectorial) and the states to check them at: the rigid start, the
     converged normal-transmission state at softness 10 and that state perturbed."""
-    from wetsim.continuation import solve_with_continuation
-    from wetsim.coupled import CoupledProblem
-    from wetsim.resolution import PRESETS
+    from wetsim.cases.resolution import PRESETS
+    from wetsim.numerics.continuation import solve_with_continuation
+    from wetsim.physics.elastic import ElasticProblem
 
-    problems = {t: CoupledProblem(0.96, 1.0, 10.0, 1000.0, PRESETS[resolution], transmission=t)
+    problems = {t: ElasticProblem.wedge(0.96, 1.0, 10.0, 1000.0, PRESETS[resolution], transmission=t)
                 for t in ("normal", "vectorial")}
     normal = problems["normal"]
     start = normal.rigid_start()
@@ -385,45 +401,10 @@ def _coupled_agreement(problem, states):
     return worst
 
 
-def _alternate(calls, repeats, setup=None):
-    """Wall and CPU seconds per call of ``calls`` (name -> (callable, batch)), timed
-    alternately; ``setup(name)`` runs before each sample."""
-    import time
-    wall = {name: [] for name in calls}
-    cpu = {name: [] for name in calls}
-    for _ in range(repeats):
-        for name, (call, k) in calls.items():
-            if setup is not None:
-                setup(name)
-            w, c = time.perf_counter(), time.process_time()
-            for _ in range(k):
-                call()
-            wall[name].append((time.perf_counter() - w) / k)
-            cpu[name].append((time.process_time() - c) / k)
-    return wall, cpu
-
-
 def coupled_main(argv=None):
-    import argparse
-    import datetime
-    import json
-    import sys
-    from pathlib import Path
-
-    import numba
-
-    here = Path(__file__).resolve().parent
-    sys.path.insert(0, str(here))
-    from bench_interface import (batch_size, busy_lines, cpu_busy_fraction, machine,
-                                 markdown_table, summary)
-
-    parser = argparse.ArgumentParser(description="numba against NumPy for the coupled residual")
-    parser.add_argument("--quick", action="store_true", help="fast preset, fewer repetitions")
-    args = parser.parse_args(argv)
+    args = parser(__doc__).parse_args(argv)
     resolution = "fast" if args.quick else "default"
-    repeats = 5 if args.quick else 15
-    out_dir = here.parent / "results" / "benchmarks"
-    out_dir.mkdir(parents=True, exist_ok=True)
+    repeats = 2 if args.quick else 15
 
     load_before = list(os.getloadavg())
     busy_before = cpu_busy_fraction()
@@ -440,18 +421,8 @@ def coupled_main(argv=None):
         numpy_call = lambda p=problem: coupled_residual(p, z)  # noqa: E731
         calls = {"numba": (numba_call, batch_size(numba_call)),
                  "numpy": (numpy_call, batch_size(numpy_call))}
-        s, s_cpu = _alternate(calls, repeats)
-        available = int(numba.config.NUMBA_NUM_THREADS)
-        original = numba.get_num_threads()
-        counts = [n for n in (1, 2) if n <= available]
-        numba.set_num_threads(max(counts))
-        k = batch_size(numba_call)
-        thread_calls = {f"{n}_threads": (numba_call, k) for n in counts}
-        try:
-            t, t_cpu = _alternate(thread_calls, repeats,
-                                  setup=lambda name: numba.set_num_threads(int(name[0])))
-        finally:
-            numba.set_num_threads(original)
+        s, s_cpu = alternate(calls, repeats)
+        counts, t, t_cpu = alternate_threads(numba_call, repeats)
         entry = {
             "unknowns": problem.n_angles + 2 * problem.n_solid,
             "interface_nodes": problem.n_angles, "solid_nodes": problem.n_solid,
@@ -472,9 +443,7 @@ def coupled_main(argv=None):
         print(f"{transmission}: numpy/numba {entry['ratio_numpy_over_numba']['median']:.1f}",
               flush=True)
     busy_after = cpu_busy_fraction()
-    record = {"benchmark": "coupled_residual",
-              "timestamp": datetime.datetime.now(datetime.timezone.utc).isoformat(
-                  timespec="seconds"),
+    record = {"benchmark": "coupled_residual", "timestamp": timestamp(),
               "machine": machine(), "load_average_at_start": load_before,
               "busy_fraction_before": busy_before, "busy_fraction_after": busy_after,
               "settings": {"resolution": resolution, "theta_Y": 0.96, "gamma_SV": 1.0,
@@ -483,22 +452,9 @@ def coupled_main(argv=None):
                            "state": "converged normal-transmission state at softness 10 "
                                     f"({solution.continuation_steps} continuation steps)"},
               "results": results}
-    name = "coupled_residual_quick" if args.quick else "coupled_residual"
-    if os.environ.get("OPENBLAS_NUM_THREADS", "1") != "1":
-        name += f"_openblas{os.environ['OPENBLAS_NUM_THREADS']}"
-    (out_dir / f"{name}.json").write_text(json.dumps(record, indent=2) + "\n")
-    m = record["machine"]
-
-    def fmt(seconds):
-        return f"{seconds * 1e3:.1f} ms" if seconds < 1 else f"{seconds:.2f} s"
-
     lines = ["# Coupled residual: numba against NumPy, 1 against 2 threads", "",
-             f"{record['timestamp']}; {m['cpu_model']}, nproc {m['nproc']}, numba "
-             f"{m['numba_version']} ({m['numba_threads']} threads, {m['numba_threading_layer']}), "
-             f"numpy {m['numpy_version']}; load average {load_before[0]:.2f} at start, "
-             f"{m['load_average_1_5_15'][0]:.2f} at end (1 min); OPENBLAS_NUM_THREADS "
-             f"{os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}.", "",
-             f"`CoupledProblem.residual` at the '{resolution}' resolution (theta_Y = 0.96, "
+             machine_line(record), "",
+             f"`ElasticProblem.residual` at the '{resolution}' resolution (theta_Y = 0.96, "
              f"gamma_SV = 1, h/a = 1000, softness 10) at the converged normal-transmission state, "
              f"against `numpy_reference.coupled_residual` (plain NumPy, the same formulas); both "
              f"agree to {COUPLED_AGREEMENT_TOL:g} (relative to max(1, max |R|) of R_L and of R_S) "
@@ -520,8 +476,10 @@ def coupled_main(argv=None):
     lines += ["", "Wall times are what a run waits for; the CPU time (all threads of the process) "
               "shows the work, including the spinning of idle numba threads. The NumPy reference "
               "runs its array code on one thread (only G @ t may use BLAS threads)."]
-    (out_dir / f"{name}.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    report = "\n".join(lines) + "\n"
+    print(report)
+    write_record(args.output_dir, stem("coupled_residual", args.quick, blas_default="1"),
+                 record, report)
 
 
 if __name__ == "__main__":

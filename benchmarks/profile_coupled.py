@@ -1,17 +1,16 @@
-"""Where the time of a coupled DFT-elasticity case goes: a profile of ``wetsim.solver.solve_case``.
+"""Where the time of a coupled DFT-elasticity case goes: a profile of ``wetsim.cases.solver.solve_case``.
 
-    .venv/bin/python benchmarks/profile_coupled.py            # 3 cases, default resolution
-    .venv/bin/python benchmarks/profile_coupled.py --quick    # fast preset, one case (smoke test)
+    python -m benchmarks.profile_coupled [--quick] [--output-dir DIR]   # 3 cases, default resolution
 
 Cases: theta_Y = 0.96, gamma_SV = 1, h/a = 1000, normal transmission at
 softness 10 and 1000, vectorial at 1000, each solved by ``solve_case`` (the
 continuation from the rigid state and the two error-estimate solves at 2h
 and 4h of ``solver.solve_dft_elastic``).  Per case, after one untraced run
 for the reference wall time, one run under cProfile and under a tracer
-(:mod:`tracing`) that times the solver's functions and the numba entry
+(:mod:`benchmarks.tracing`) that times the solver's functions and the numba entry
 points per call path.  Then, at the converged state, the cost of the
 ``_integral_kernel`` calls of one residual is split into outer pieces,
-inner pieces (Gauss-Legendre) and loop (:mod:`kernel_split`).
+inner pieces (Gauss-Legendre) and loop (:mod:`benchmarks.kernel_split`).
 
 Last, child processes solve normal 10 (and vectorial 1000) with OpenBLAS on
 its default thread count, on one thread, and on one thread with one numba
@@ -19,48 +18,60 @@ thread, and with ``OMP_WAIT_POLICY=passive``, alternated, and time the LU of
 the corrector's Jacobian back to back and right after the Jacobian's numba
 kernels in each (skipped when ``OPENBLAS_NUM_THREADS`` is set).
 
-Writes ``results/benchmarks/profile_coupled.md`` (tables and the ranked
-opportunities) and ``profile_coupled.json`` (every number); with
-``OPENBLAS_NUM_THREADS=n`` set, ``profile_coupled_openblas<n>.md`` and ``.json``.  No numerics of
+Writes ``profile_coupled.md`` (tables and the ranked opportunities) and
+``profile_coupled.json`` (every number); with ``OPENBLAS_NUM_THREADS=n`` set,
+``profile_coupled_openblas<n>.*``; ``--quick``: the 'fast' preset, normal softness 10
+only, one child of each of two thread settings, ``profile_coupled_quick.*``.  No numerics of
 wetsim are changed; the tracer only wraps functions of this process.
 """
 
-import argparse
 import cProfile
-import datetime
 import io
 import json
 import os
 import pstats
 import sys
 import time
-from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-OUT = ROOT / "results" / "benchmarks"
-sys.path.insert(0, str(HERE))
+import numpy as np
+import scipy
 
-import numpy as np  # noqa: E402
-import scipy  # noqa: E402
-
-import kernel_split  # noqa: E402
-from bench_interface import busy_lines, cpu_busy_fraction, machine, markdown_table  # noqa: E402
-from tracing import Tracer  # noqa: E402
-
-from wetsim import assembly, continuation, coupled, domain, elastic, newton, solver  # noqa: E402
-from wetsim.coupled import DEPTH_RULE, CoupledProblem  # noqa: E402
-from wetsim.interface import LiquidInterface  # noqa: E402
-from wetsim.scene import case_from_mapping  # noqa: E402
+from benchmarks import kernel_split
+from benchmarks.harness import (
+    ROOT,
+    busy_lines,
+    cpu_busy_fraction,
+    machine,
+    machine_line,
+    markdown_table,
+    parser,
+    stem,
+    timestamp,
+    write_record,
+)
+from benchmarks.tracing import Tracer
+from wetsim.cases import solver
+from wetsim.cases.case import case_from_mapping
+from wetsim.kernels import domain, layer
+from wetsim.numerics import assembly, continuation, newton
+from wetsim.physics import elastic
+from wetsim.physics.elastic import (
+    DEPTH_RULE,
+    ElasticProblem,
+    ElasticSolid,
+    WedgeLiquid,
+)
+from wetsim.physics.rigid_wedge import RigidWedgeProblem
 
 CASES = [("normal", 10.0), ("normal", 1000.0), ("vectorial", 1000.0)]
 KERNELS = ("_integral_kernel", "_gradient_kernel", "_vertex_derivative_kernel",
            "_ray_turn_kernel", "_comoving_kernel", "_solid_angle_kernel")
-KERNEL_NAMES = {f"domain.{k}" for k in KERNELS} | {"elastic._assemble"}
-COUPLED_METHODS = ("__init__", "residual", "jacobian", "fields", "state", "stress", "traction",
-                   "depth_field", "vectorial_part", "normals",
-                   "_local_stress_derivatives", "_vectorial_derivatives", "_depth_derivatives",
-                   "_normal_derivatives", "_ray_column", "rigid_start")
+KERNEL_NAMES = {f"domain.{k}" for k in KERNELS} | {"layer._assemble"}
+COUPLED_METHODS = ("residual", "jacobian", "fields", "traction", "depth_field", "vectorial_part",
+                   "_vectorial_derivatives", "_depth_derivatives", "rigid_start")
+SOLID_METHODS = ("__init__", "stress", "normals", "local_stress_derivatives",
+                 "normal_derivatives")
+LIQUID_METHODS = ("equilibrium", "ray_column")
 
 
 def make_case(transmission, softness, resolution):
@@ -84,8 +95,8 @@ def _solid_angle_pairs(start, tangent, s0, s1, vertices, scale, arc, targets, rt
 
 def label_of(stack):
     for name in stack:
-        if name.startswith("_coupled["):
-            return name[len("_coupled["):-1]
+        if name.startswith("_elastic_solve["):
+            return name[len("_elastic_solve["):-1]
     return None
 
 
@@ -94,14 +105,14 @@ def install(tracer, captured):
     for name in KERNELS:
         pairs = _solid_angle_pairs if name == "_solid_angle_kernel" else _pairs_targets
         tracer.wrap(domain, name, f"domain.{name}", pairs=pairs)
-    tracer.wrap(elastic, "_assemble", "elastic._assemble",
+    tracer.wrap(layer, "_assemble", "layer._assemble",
                 pairs=lambda xt, xn, *rest: len(xt) * len(xn))
     tracer.wrap(solver, "solve_case", "solve_case")
 
     def keep(token, result):
         captured.setdefault("solves", {})[token] = result
 
-    tracer.wrap(solver, "_coupled", "_coupled",
+    tracer.wrap(solver, "_elastic_solve", "_elastic_solve",
                 label=lambda case, resolution, deadline, progress, label, near=None: label,
                 before=lambda case, resolution, deadline, progress, label, near=None: label,
                 after=keep)
@@ -109,13 +120,13 @@ def install(tracer, captured):
     tracer.wrap(solver, "solve_near", "continuation")
 
     def corrector_before(*args, **kwargs):
-        return tracer.counts["CoupledProblem.jacobian"]
+        return tracer.counts["ElasticProblem.jacobian"]
 
     def corrector_after(jacobians_before, result):
         solution, _ = result
         entry = captured.setdefault("correctors", {}).setdefault(label_of(tracer.stack), [])
         entry.append({"iterations": solution.iterations, "converged": solution.converged,
-                      "jacobians": tracer.counts["CoupledProblem.jacobian"] - jacobians_before})
+                      "jacobians": tracer.counts["ElasticProblem.jacobian"] - jacobians_before})
 
     tracer.wrap(continuation, "corrector", "corrector", before=corrector_before,
                 after=corrector_after)
@@ -126,47 +137,51 @@ def install(tracer, captured):
     tracer.wrap(newton, "lu_solve", "lu_solve")
     tracer.wrap(continuation, "softness_derivative", "softness_derivative")
     tracer.wrap(continuation, "metric", "metric")
-    tracer.wrap(coupled, "influence_matrix", "influence_matrix")
+    tracer.wrap(elastic, "influence_matrix", "influence_matrix")
     for method in COUPLED_METHODS:
-        tracer.wrap(CoupledProblem, method, f"CoupledProblem.{method}")
+        tracer.wrap(ElasticProblem, method, f"ElasticProblem.{method}")
+    for method in SOLID_METHODS:
+        tracer.wrap(ElasticSolid, method, f"ElasticSolid.{method}")
+    for method in LIQUID_METHODS:
+        tracer.wrap(WedgeLiquid, method, f"WedgeLiquid.{method}")
 
     def rigid_after(token, result):
         captured.setdefault("rigid_iterations", {}).setdefault(
             label_of(tracer.stack), []).append(result.iterations)
 
-    tracer.wrap(LiquidInterface, "solve", "LiquidInterface.solve", after=rigid_after)
-    tracer.wrap(LiquidInterface, "residual", "LiquidInterface.residual")
-    tracer.wrap(LiquidInterface, "jacobian", "LiquidInterface.jacobian")
+    tracer.wrap(RigidWedgeProblem, "solve", "RigidWedgeProblem.solve", after=rigid_after)
+    tracer.wrap(RigidWedgeProblem, "residual", "RigidWedgeProblem.residual")
+    tracer.wrap(RigidWedgeProblem, "jacobian", "RigidWedgeProblem.jacobian")
 
 
 def names_of(path):
-    """The path without its continuation label (``_coupled[...]`` -> ``_coupled``)."""
-    return tuple("_coupled" if n.startswith("_coupled[") else n for n in path)
+    """The path without its continuation label (``_elastic_solve[...]`` -> ``_elastic_solve``)."""
+    return tuple("_elastic_solve" if n.startswith("_elastic_solve[") else n for n in path)
 
 
-RESIDUAL_PARTS = (("CoupledProblem.depth_field", "residual: F by the depth integral (vectorial)"),
-                  ("CoupledProblem.stress", "residual: stress at the solid nodes (DFT + Laplace)"),
-                  ("CoupledProblem.state", "residual: state (nodes, boundaries)"),
-                  ("CoupledProblem.vectorial_part", "residual: -d(F t)/dx"),
-                  ("CoupledProblem.normals", "residual: normals"))
-RAY = "Jacobian: ray-angle column (exact, _ray_column)"
-JACOBIAN_PARTS = (("CoupledProblem._ray_column", RAY),
-                  ("CoupledProblem._depth_derivatives", "Jacobian: dF/dshape (_depth_derivatives)"),
-                  ("CoupledProblem._vectorial_derivatives",
+RESIDUAL_PARTS = (("ElasticProblem.depth_field", "residual: F by the depth integral (vectorial)"),
+                  ("ElasticSolid.stress", "residual: stress at the solid nodes (DFT + Laplace)"),
+                  ("WedgeLiquid.equilibrium", "residual: state (nodes, boundaries)"),
+                  ("ElasticProblem.vectorial_part", "residual: -d(F t)/dx"),
+                  ("ElasticSolid.normals", "residual: normals"))
+RAY = "Jacobian: ray-angle column (exact, ray_column)"
+JACOBIAN_PARTS = (("WedgeLiquid.ray_column", RAY),
+                  ("ElasticProblem._depth_derivatives", "Jacobian: dF/dshape (_depth_derivatives)"),
+                  ("ElasticProblem._vectorial_derivatives",
                    "Jacobian: d(-d(F t)/dx)/dP, F frozen (_vectorial_derivatives)"),
                   ("point_derivatives",
                    "Jacobian: DFT boundary derivatives (assembly.point_derivatives)"),
-                  ("CoupledProblem._local_stress_derivatives",
+                  ("ElasticSolid.local_stress_derivatives",
                    "Jacobian: local differences (Laplace stress, normals)"),
-                  ("CoupledProblem._normal_derivatives",
+                  ("ElasticSolid.normal_derivatives",
                    "Jacobian: local differences (Laplace stress, normals)"))
-RECOMPUTED = ("CoupledProblem.fields", "CoupledProblem.state", "CoupledProblem.stress",
-              "CoupledProblem.depth_field", "CoupledProblem.normals")
-RECOMPUTE = "Jacobian: state, stress and F not kept from the residual (CoupledProblem.fields)"
+RECOMPUTED = ("ElasticProblem.fields", "WedgeLiquid.equilibrium", "ElasticSolid.stress",
+              "ElasticProblem.depth_field", "ElasticSolid.normals")
+RECOMPUTE = "Jacobian: state, stress and F not kept from the residual (ElasticProblem.fields)"
 JAC_REST = "Jacobian: NumPy assembly (G @ dt, chain rule, loops over nodes)"
 RESIDUAL_REST = "residual: interface rows (I_L + beta I_S at lv), G @ t"
 CATEGORY_ORDER = [
-    "setup: CoupledProblem (nodes, influence matrix)",
+    "setup: ElasticSolid (nodes, influence matrix)",
     "rigid start (interface Newton on the undeformed solid)",
     *[label for _, label in RESIDUAL_PARTS], RESIDUAL_REST,
     RECOMPUTE, *dict.fromkeys(label for _, label in JACOBIAN_PARTS), JAC_REST,
@@ -177,29 +192,29 @@ CATEGORY_ORDER = [
 
 def category(path):
     names = names_of(path)
-    if "CoupledProblem.__init__" in names:
+    if "ElasticSolid.__init__" in names:
         return CATEGORY_ORDER[0]
-    if "CoupledProblem.rigid_start" in names:
+    if "ElasticProblem.rigid_start" in names:
         return CATEGORY_ORDER[1]
     if "lu_factor" in names:
         return "LU factorisation (scipy lu_factor)"
     if "lu_solve" in names:
         return "LU solves (scipy lu_solve)"
-    if "CoupledProblem.jacobian" in names:
-        rest = names[names.index("CoupledProblem.jacobian") + 1:]
+    if "ElasticProblem.jacobian" in names:
+        rest = names[names.index("ElasticProblem.jacobian") + 1:]
         if rest and rest[0] in RECOMPUTED:
             return RECOMPUTE
         for name, label in JACOBIAN_PARTS:
             if name in rest:
                 return label
         return JAC_REST
-    if "CoupledProblem.residual" in names:
-        rest = names[names.index("CoupledProblem.residual") + 1:]
+    if "ElasticProblem.residual" in names:
+        rest = names[names.index("ElasticProblem.residual") + 1:]
         for name, label in RESIDUAL_PARTS:
             if name in rest:
                 return label
         return RESIDUAL_REST
-    if {"newton", "corrector", "continuation", "_coupled"} & set(names):
+    if {"newton", "corrector", "continuation", "_elastic_solve"} & set(names):
         return "continuation and Newton bookkeeping"
     return "post-processing (angles, forces, profiles)"
 
@@ -234,28 +249,28 @@ def analyse(tracer, captured, total_wall):
 
     per_label = {}
     for label in captured.get("solves", {}):
-        in_label = (lambda lab: lambda p: f"_coupled[{lab}]" in p)(label)
+        in_label = (lambda lab: lambda p: f"_elastic_solve[{lab}]" in p)(label)
         problem, solution = captured["solves"][label]
 
         def under(pred, in_label=in_label):
             return lambda p: in_label(p) and pred(names_of(p))
 
-        newton_res = under(lambda n: n[-1] == "CoupledProblem.residual" and n[-2] == "newton")
-        jac = under(lambda n: n[-1] == "CoupledProblem.jacobian")
+        newton_res = under(lambda n: n[-1] == "ElasticProblem.residual" and n[-2] == "newton")
+        jac = under(lambda n: n[-1] == "ElasticProblem.jacobian")
         correctors = captured.get("correctors", {}).get(label, [])
         iterations = sum(c["iterations"] for c in correctors)
         r_newton = sum(tracer.records[p][1] for p in tracer.records if newton_res(p))
         res_pairs = sum(rec[2] for p, rec in tracer.records.items()
-                        if in_label(p) and is_kernel(p) and "CoupledProblem.residual" in p
-                        and "CoupledProblem.jacobian" not in p and "newton" in p)
+                        if in_label(p) and is_kernel(p) and "ElasticProblem.residual" in p
+                        and "ElasticProblem.jacobian" not in p and "newton" in p)
         jac_pairs = sum(rec[2] for p, rec in tracer.records.items()
-                        if in_label(p) and is_kernel(p) and "CoupledProblem.jacobian" in p)
+                        if in_label(p) and is_kernel(p) and "ElasticProblem.jacobian" in p)
         n_jac = sum(tracer.records[p][1] for p in tracer.records if jac(p))
         per_label[label] = {
-            "wall_s": tracer.total(lambda p, lab=label: p[-1] == f"_coupled[{lab}]")[0],
+            "wall_s": tracer.total(lambda p, lab=label: p[-1] == f"_elastic_solve[{lab}]")[0],
             "unknowns": problem.n_angles + 2 * problem.n_solid,
             "interface_nodes": problem.n_angles, "solid_nodes": problem.n_solid,
-            "field_nodes": int(problem.field.sum()), "depth_nodes": int(problem.depth.sum()),
+            "field_nodes": int(problem.solid.field.sum()), "depth_nodes": int(problem.solid.depth.sum()),
             "converged": bool(solution.converged),
             "continuation_steps": solution.continuation_steps,
             "correctors": len(correctors),
@@ -291,24 +306,24 @@ def analyse(tracer, captured, total_wall):
                            "ns_per_pair": 1e9 * s / p if p else None}
                           for (k, c), (s, n, p) in kernels.items()),
                          key=lambda r: -r["seconds"])
-    jac_total = seconds(lambda n: n[-1] == "CoupledProblem.jacobian")
-    jac_kernels = sum(own[p] for p in own if is_kernel(p) and "CoupledProblem.jacobian" in p)
+    jac_total = seconds(lambda n: n[-1] == "ElasticProblem.jacobian")
+    jac_kernels = sum(own[p] for p in own if is_kernel(p) and "ElasticProblem.jacobian" in p)
     summary = {
         "traced_total_s": traced_total, "traced_cpu_s": traced_cpu,
         "untraced_wall_s": total_wall,
         "kernels_s": sum(own[p] for p in own if is_kernel(p)),
         "integral_kernel_s": sum(own[p] for p in own if p[-1] == "domain._integral_kernel"),
-        "residual_newton_s": seconds(lambda n: n[-1] == "CoupledProblem.residual"
+        "residual_newton_s": seconds(lambda n: n[-1] == "ElasticProblem.residual"
                                      and n[-2] == "newton"),
         "jacobian_s": jac_total, "jacobian_kernels_s": jac_kernels,
         "jacobian_numpy_s": jac_total - jac_kernels,
         "lu_factor_s": seconds(lambda n: n[-1] == "lu_factor"
-                               and "CoupledProblem.rigid_start" not in n),
+                               and "ElasticProblem.rigid_start" not in n),
         "lu_solve_s": seconds(lambda n: n[-1] == "lu_solve"
-                              and "CoupledProblem.rigid_start" not in n),
-        "rigid_start_s": seconds(lambda n: n[-1] == "CoupledProblem.rigid_start"),
-        "setup_s": seconds(lambda n: n[-1] == "CoupledProblem.__init__"),
-        "depth_field_calls": tracer.counts["CoupledProblem.depth_field"],
+                              and "ElasticProblem.rigid_start" not in n),
+        "rigid_start_s": seconds(lambda n: n[-1] == "ElasticProblem.rigid_start"),
+        "setup_s": seconds(lambda n: n[-1] == "ElasticSolid.__init__"),
+        "depth_field_calls": tracer.counts["ElasticProblem.depth_field"],
         "bookkeeping_s": categories.get("continuation and Newton bookkeeping",
                                         {"seconds": 0.0})["seconds"],
     }
@@ -363,16 +378,17 @@ def top_functions(profile, key, n):
 def kernel_split_at(problem, solution):
     """The ``_integral_kernel`` calls of one residual at the converged state, split."""
     z = problem.join(solution.angles, solution.u)
-    _, u, P, lv, liquid, solid, origin = problem.state(z)
-    P, lv = P - origin, lv - origin          # the boundaries are in the line's frame
+    f = problem.fields(z)
+    P, lv = f.P - f.origin, f.lv - f.origin  # the boundaries are in the line's frame
+    liquid, solid = f.boundaries["liquid"], f.boundaries["solid"]
     calls = {"liquid at interface nodes": (liquid, lv), "solid at interface nodes": (solid, lv),
-             "liquid at field nodes": (liquid, P[problem.field]),
-             "solid at field nodes": (solid, P[problem.field])}
+             "liquid at field nodes": (liquid, P[problem.solid.field]),
+             "solid at field nodes": (solid, P[problem.solid.field])}
     if problem.transmission == "vectorial":
-        _, normals = coupled.surface_frames(P)
+        _, normals = elastic.surface_frames(P)
         depths = DEPTH_RULE[0]
-        targets = (P[problem.depth, None, :] - depths[None, :, None]
-                   * normals[problem.depth, None, :]).reshape(-1, 2)
+        targets = (P[problem.solid.depth, None, :] - depths[None, :, None]
+                   * normals[problem.solid.depth, None, :]).reshape(-1, 2)
         calls["liquid at depth points (F)"] = (liquid, targets)
     return {name: kernel_split.split(boundary, targets, threads=1)
             for name, (boundary, targets) in calls.items()}
@@ -383,11 +399,11 @@ BLAS_CHILD = """
 import json, statistics, time
 import numpy as np
 from scipy.linalg import lu_factor
-from wetsim.continuation import softness_derivative
-from wetsim.coupled import CoupledProblem
-from wetsim.resolution import PRESETS
-from wetsim.scene import case_from_mapping
-from wetsim.solver import solve_case
+from wetsim.numerics.continuation import softness_derivative
+from wetsim.physics.elastic import ElasticProblem
+from wetsim.cases.resolution import PRESETS
+from wetsim.cases.case import case_from_mapping
+from wetsim.cases.solver import solve_case
 
 def case(transmission, softness, resolution):
     return case_from_mapping({{"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
@@ -395,7 +411,7 @@ def case(transmission, softness, resolution):
                       "transmission": transmission}}, "resolution": resolution}})
 
 solve_case(case("normal", 1.0, "fast"))            # load the numba cache
-problem = CoupledProblem(0.96, 1.0, {softness!r}, 1000.0, PRESETS[{resolution!r}],
+problem = ElasticProblem.wedge(0.96, 1.0, {softness!r}, 1000.0, PRESETS[{resolution!r}],
                          transmission={transmission!r})
 z = problem.rigid_start()
 
@@ -764,17 +780,11 @@ def case_markdown(run, top):
 
 
 def markdown(record, top):
-    m = record["machine"]
     lines = ["# Profile of the coupled solver", "",
-             f"{record['timestamp']}; {m['cpu_model']}, nproc {m['nproc']}, numba "
-             f"{m['numba_version']} ({m['numba_threads']} threads, {m['numba_threading_layer']}), "
-             f"numpy {m['numpy_version']}, scipy {record.get('scipy_version', '?')}, "
-             f"OPENBLAS_NUM_THREADS {record.get('openblas_num_threads_env') or 'unset'}; "
-             f"load average {record['load_average_at_start'][0]:.2f} "
-             f"at start, {m['load_average_1_5_15'][0]:.2f} at end (1 min); "
+             machine_line(record) + f" scipy {record['scipy_version']}. "
              f"`solve_case` of theta_Y = 0.96, gamma_SV = 1, h/a = 1000 (continuation from the "
              f"rigid state and the error-estimate continuations at 2h and 4h), numba cache warm. "
-             f"`{record.get('stem', 'profile_coupled')}.json` has every number.", ""]
+             f"`{record['stem']}.json` has every number.", ""]
     lines += busy_lines(record["busy_fraction_before"], record["busy_fraction_after"])
     summary_rows = []
     for run in record["cases"]:
@@ -812,7 +822,7 @@ def markdown(record, top):
     if blas:
         lines += ["## Thread settings (child processes, alternated)", "",
                   f"`OPENBLAS_NUM_THREADS` in this run: "
-                  f"{record['openblas_num_threads_env'] or 'unset (OpenBLAS: one thread per core)'}"
+                  f"{record['machine']['openblas_num_threads_env'] or 'unset (OpenBLAS: one thread per core)'}"
                   f". Children with the settings below time the LU of the corrector's Jacobian at "
                   f"the rigid start right after computing the Jacobian (median of 4) and back to "
                   f"back (median and best of 7), and `solve_case` (median of the samples).", ""]
@@ -838,20 +848,20 @@ def markdown(record, top):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true",
-                        help="fast preset, normal softness 10 only (smoke test)")
-    parser.add_argument("--no-reference", action="store_true",
-                        help="skip the untraced run of each case")
-    parser.add_argument("--top", type=int, default=20, help="rows of the cProfile tables")
-    parser.add_argument("--no-blas", action="store_true",
-                        help="skip the thread-settings experiment (child processes; skipped "
-                             "anyway when OPENBLAS_NUM_THREADS is set)")
-    args = parser.parse_args(argv)
+    arguments = parser(__doc__)
+    arguments.add_argument("--no-reference", action="store_true",
+                           help="skip the untraced run of each case")
+    arguments.add_argument("--top", type=int, default=20, help="rows of the cProfile tables")
+    arguments.add_argument("--no-blas", action="store_true",
+                           help="skip the thread-settings experiment (child processes; skipped "
+                                "anyway when OPENBLAS_NUM_THREADS is set)")
+    args = arguments.parse_args(argv)
     resolution = "fast" if args.quick else "default"
     cases = CASES[:1] if args.quick else CASES
+    thread_cases = THREAD_CASES
+    if args.quick:
+        thread_cases = (("normal", 10.0, 1, ("default", "OPENBLAS_NUM_THREADS=1")),)
 
-    OUT.mkdir(parents=True, exist_ok=True)
     load_before = list(os.getloadavg())
     solver.solve_case(make_case("normal", 1.0, "fast"))     # load / compile the numba cache
     busy_before = cpu_busy_fraction()
@@ -864,7 +874,7 @@ def main(argv=None):
               f"({time.perf_counter() - start:.0f} s so far)", flush=True)
     blas = []
     if not (args.no_blas or os.environ.get("OPENBLAS_NUM_THREADS")):
-        for transmission, softness, repeats, settings in THREAD_CASES:
+        for transmission, softness, repeats, settings in thread_cases:
             if (transmission, softness) not in [(r["transmission"], r["softness"]) for r in runs]:
                 continue
             blas.append(blas_threads(transmission, softness, resolution, repeats, settings))
@@ -873,22 +883,14 @@ def main(argv=None):
     for run in runs:
         run["opportunities"] = opportunities(run, blas)
     busy_after = cpu_busy_fraction()
-    record = {"benchmark": "profile_coupled",
-              "timestamp": datetime.datetime.now(datetime.timezone.utc).isoformat(
-                  timespec="seconds"),
+    name = stem("profile_coupled", args.quick)
+    record = {"benchmark": "profile_coupled", "timestamp": timestamp(), "stem": name,
               "machine": machine(), "load_average_at_start": load_before,
-              "openblas_num_threads_env": os.environ.get("OPENBLAS_NUM_THREADS"),
               "scipy_version": scipy.__version__,
               "blas_threads": blas,
               "busy_fraction_before": busy_before, "busy_fraction_after": busy_after,
               "cases": runs, "total_run_s": time.perf_counter() - start}
-    name = "profile_coupled_quick" if args.quick else "profile_coupled"
-    if os.environ.get("OPENBLAS_NUM_THREADS"):
-        name += f"_openblas{os.environ['OPENBLAS_NUM_THREADS']}"
-    record["stem"] = name
-    (OUT / f"{name}.json").write_text(json.dumps(record, indent=2, default=str) + "\n")
-    (OUT / f"{name}.md").write_text(markdown(record, args.top))
-    print(f"wrote {OUT / (name + '.md')} and .json ({record['total_run_s']:.0f} s)")
+    write_record(args.output_dir, name, record, markdown(record, args.top))
 
 
 if __name__ == "__main__":

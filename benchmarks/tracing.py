@@ -1,12 +1,12 @@
 """Wall-time tracing of named functions by wrapping them in place (benchmark helper).
 
 :class:`Tracer` replaces module functions, class methods and numba entry
-points (``wetsim.domain._integral_kernel`` and friends, which the Python
-wrappers of :mod:`wetsim.domain` look up as module globals at every call)
+points (``wetsim.kernels.domain._integral_kernel`` and friends, which the Python
+wrappers of :mod:`wetsim.kernels.domain` look up as module globals at every call)
 by timing wrappers.  Every call is recorded under its *path*, the tuple of
-traced names on the call stack, so a kernel called by ``CoupledProblem.stress``
-inside ``CoupledProblem.jacobian`` is kept apart from the same kernel inside
-``CoupledProblem.residual``.  Per path: inclusive wall time, calls, and for
+traced names on the call stack, so a kernel called by ``ElasticProblem.stress``
+inside ``ElasticProblem.jacobian`` is kept apart from the same kernel inside
+``ElasticProblem.residual``.  Per path: inclusive wall time, calls, and for
 kernels the number of (target, segment) pairs they evaluated.
 
 Each record also keeps the CPU time of the process (all its threads,
