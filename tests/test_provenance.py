@@ -107,8 +107,12 @@ def solve_in_a_new_process(mapping, folder, name):
 
 @pytest.fixture(scope="module")
 def two_runs(tmp_path_factory):
-    """name -> the two (process, case file) of one case solved twice, each in a new process."""
+    """name -> the two (process, case file) of one case solved twice, each in a new process,
+    after a process that puts every kernel in numba's cache (a kernel compiled in the process
+    that uses it can differ from the cached one in the last bits: docs/findings.md)."""
     folder = tmp_path_factory.mktemp("reruns")
+    subprocess.run([sys.executable, "-c", "from wetsim.cli.warmup import warm_up; warm_up()"],
+                   check=True, capture_output=True)
     return {name: [solve_in_a_new_process(mapping, folder, f"{name}{run}") for run in (1, 2)]
             for name, mapping in (("rigid", RIGID), ("coupled", COUPLED))}
 
