@@ -25,3 +25,17 @@ def test_both_commands_install_the_tested_versions():
     assert {"numpy", "scipy", "numba", "xarray", "netcdf4", "snakemake", "pytest",
             "mkdocs-material", "import-linter"} <= names
     assert "wetsim" not in names
+
+
+def test_the_readme_python_example_runs():
+    """The README's example solves its case and prints a converged angle with its error."""
+    import contextlib
+    import io
+    import re
+
+    code = re.search(r"```python\n(.*?)```", ROOT.joinpath("README.md").read_text(), re.S)
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(code.group(1), {})
+    status, theta_L, _, error = printed.getvalue().split()
+    assert status == "converged" and 0.96 < float(theta_L) < 3.0 and float(error) > 0
