@@ -23,3 +23,14 @@ rule all:
     default_target: True
     input:
         all_outputs(),
+
+
+# The named targets of the config (snakemake --cores 2 NAME): a target's studies and every
+# figure and table that reads one of them.
+for _target in TARGETS.values():
+
+    rule:
+        name:
+            _target.name
+        input:
+            target_outputs(_target),

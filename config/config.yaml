@@ -49,6 +49,20 @@ studies:
       softness: {logspace: [1, 4, 7]}
       h_over_a: [.inf]
       transmission: [vectorial]
+  vectorial_soft_end:
+    description: the vectorial soft end on the half-space at two scales, the nose at a and the corner beyond, towards Neumann (docs/theory.md 4.4)
+    models: [dft]
+    theta_Y: [0.96, 1.2, 2.0]
+    gamma_SV: [1.0, 3.0]
+    # the interface reaches 2 elastic lengths at softness 1e5 (the solid, 10 times
+    # longer, 10 elastic lengths gamma_wet/E); at ridge heights of 1e4 a the residual's
+    # round-off floor is about 1e-11 softness/1e3, so the tolerance is the floor at 1e5
+    resolution: {preset: default, extent: 200000, tolerance: 1.0e-9}
+    substrate:
+      kind: elastic
+      softness: [100, 1000, 10000, 100000]
+      h_over_a: [.inf]
+      transmission: [vectorial]
   fig1:
     description: interface profiles, rigid (a), soft (b) and very soft, gamma/(E h) > 1 (c)
     models: [dft]
@@ -177,6 +191,7 @@ figures:
   fig4_angles_vs_softness: {studies: [fig4, fig4_dft, fig4_half_space]}
   lens_profiles: {studies: [lens]}
   double_transition: {studies: [double_transition]}
+  vectorial_soft_end: {studies: [vectorial_soft_end]}
 
 tables:
   hard_cases: {studies: [hard_cases_wetting, hard_cases_nonwetting]}
@@ -187,3 +202,12 @@ tables:
   lens_vs_neumann: {studies: [lens, lens_soft_end]}
   drops: {studies: [drops_rigid]}
   double_transition: {studies: [double_transition]}
+  vectorial_soft_end: {studies: [vectorial_soft_end]}
+
+# Named targets: snakemake --cores 2 NAME builds a target's studies and every figure and
+# table that reads one of them; default: false keeps them out of the default run.
+targets:
+  soft_end:
+    description: the vectorial soft end at two scales (24 cases, a few minutes on 2 cores)
+    studies: [vectorial_soft_end]
+    default: false

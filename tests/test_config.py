@@ -18,9 +18,12 @@ from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.cases.resolution import KNOBS, PRESETS, Resolution, resolution_from
 from wetsim.studies.grid import (
     FIXED_SUBSTRATE_KEYS,
+    RULE_NAMES,
     STUDY_KEYS,
     SWEPT_SUBSTRATE_KEYS,
+    default_studies,
     expand_config,
+    expand_targets,
     time_limits,
 )
 
@@ -211,7 +214,8 @@ def test_two_studies_mapping_different_cases_to_one_file_are_refused(monkeypatch
     from wetsim.cases.case import Case
 
     monkeypatch.setattr(Case, "digest", lambda self: "00000000")
-    config = copy.deepcopy(DEFAULT)
+    config = {"studies": {"fig2": copy.deepcopy(DEFAULT["studies"]["fig2"])},
+              "figures": {}, "tables": {}}
     config["studies"]["other"] = copy.deepcopy(config["studies"]["fig2"])
     config["studies"]["other"]["substrate"]["theta_S"] = [2.0000001]
     config["studies"]["fig2"]["substrate"]["theta_S"] = [2.0000002]
@@ -496,3 +500,38 @@ def test_the_case_schema_and_the_code_agree(case, valid):
     except ParameterError:
         code_accepts = False
     assert schema_accepts == code_accepts == valid
+
+
+@pytest.mark.parametrize("target, message", [
+    ({"studies": ["no_such_study"]}, "targets.extra.studies: 'no_such_study' is not one of"),
+    ({"studies": ["fig1"], "default": "no"}, "'no' is not of type 'boolean'"),
+])
+def test_a_bad_target_is_refused_naming_the_key(target, message):
+    config = copy.deepcopy(DEFAULT)
+    config["targets"] = {"extra": target}
+    with pytest.raises((ParameterError, WorkflowError), match=re.escape(message)):
+        schema_check(config)
+        expand_targets(config)
+
+
+def test_a_target_may_not_take_the_name_of_a_rule():
+    config = copy.deepcopy(DEFAULT)
+    config["targets"] = {"table": {"studies": ["fig1"]}}
+    with pytest.raises(ParameterError, match="'table' is the name of a rule of the workflow"):
+        expand_targets(config)
+
+
+def test_a_study_leaves_the_default_run_only_if_no_default_target_keeps_it():
+    config = copy.deepcopy(DEFAULT)
+    config["targets"] = {"apart": {"studies": ["fig1", "fig2"], "default": False},
+                         "kept": {"studies": ["fig2"]}}
+    studies = default_studies(config, expand_targets(config))
+    assert "fig1" not in studies and "fig2" in studies and "fig4" in studies
+    assert "vectorial_soft_end" in default_studies(config, {})
+
+
+def test_the_rule_names_a_target_may_not_take_are_the_workflow_s():
+    text = "".join(path.read_text() for path in [ROOT / "Snakefile",
+                                                 *(ROOT / "workflow" / "rules").glob("*.smk")])
+    assert sorted(re.findall(r"^(?:rule|checkpoint) (\w+):", text, re.MULTILINE)) == sorted(
+        RULE_NAMES)

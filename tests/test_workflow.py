@@ -335,6 +335,24 @@ def test_an_output_is_one_module_plus_its_config_entry(tmp_path):
         assert (work / "results" / "figures" / f"case_count{suffix}").stat().st_size > 1000
 
 
+def test_a_target_apart_from_the_default_run_is_built_on_request(tmp_path):
+    """A study of a target with ``default: false`` and every output that reads it stay out
+    of the default run; ``snakemake NAME`` plans them and the study they read besides."""
+    young = {"models": ["analytic"], "gamma_SV": [1.0], "substrate": {"kind": "rigid"}}
+    config = {"studies": {"near": {**young, "theta_Y": [0.5]},
+                          "apart": {**young, "theta_Y": [0.96, 1.2]}},
+              "figures": {"fig2_liquid_vs_solid_angle": {"studies": ["near", "apart"]}},
+              "tables": {"fig2_dft_vs_eq3": {"studies": ["apart"]}},
+              "targets": {"extra": {"studies": ["apart"], "default": False}}}
+    work = copy_pipeline(tmp_path, config)
+    assert planned_jobs(work) == {"solve_case": 1, "study_dataset": 1}
+    proc = snakemake(work, "extra", "--dry-run", "--quiet", "rules")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    stats = proc.stdout.split("Job stats:")[1]
+    for rule, jobs in (("solve_case", 3), ("study_dataset", 2), ("figure", 1), ("table", 1)):
+        assert re.search(rf"^{rule}\s+{jobs}$", stats, re.MULTILINE), stats
+
+
 def test_a_scene_runs_alone_with_its_results_under_its_name(tmp_path):
     """Water on glass: no elasticity at its accuracy, the closed form, Young's law."""
     work = copy_pipeline(tmp_path)

@@ -10,7 +10,14 @@ from wetsim.cases.solver import solver_name
 from wetsim.io.provenance import code_hash, source_hash
 from wetsim.cases.case import ParameterError
 from wetsim.studies.scenes import load_scene
-from wetsim.studies.grid import expand_config, time_limits
+from wetsim.studies.grid import (
+    default_studies,
+    drawn_from,
+    expand_config,
+    expand_targets,
+    reading,
+    time_limits,
+)
 
 validate(config, "../schemas/config.schema.yaml")
 
@@ -22,12 +29,16 @@ try:
         CASES, RUNGS = _plan.studies(), []
         FIGURES, TABLES = {}, {}
         SCENE_FIGURES = _plan.figures()
+        TARGETS = {}
+        DEFAULT_STUDIES = list(CASES)
     else:
         SCENE = None
         CASES, RUNGS = expand_config(config)
         FIGURES = {name: entry["studies"] for name, entry in config["figures"].items()}
         TABLES = {name: entry["studies"] for name, entry in config["tables"].items()}
         SCENE_FIGURES = {}
+        TARGETS = expand_targets(config)
+        DEFAULT_STUDIES = default_studies(config, TARGETS)
 except ParameterError as error:
     raise WorkflowError(f"invalid {'scene' if 'scene' in config else 'config'}: {error}") from None
 
@@ -132,14 +143,29 @@ def scene_outputs():
     return outputs + [f"{folder}/cases.csv", f"{folder}/cases.md"]
 
 
+def output_files(figures, tables):
+    """The files of the ``figures`` and ``tables`` named."""
+    return [f"results/figures/{name}.{ext}" for name in figures for ext in ("pdf", "png")] + [
+        f"results/tables/{name}.{ext}" for name in tables for ext in ("csv", "md")
+    ]
+
+
+def target_outputs(target):
+    """A named target: the datasets of its studies and every figure and table that reads
+    one of them (Snakemake builds the other studies those read)."""
+    return study_datasets(target.studies) + output_files(
+        reading(FIGURES, target.studies), reading(TABLES, target.studies)
+    )
+
+
 def all_outputs():
-    outputs = [f"results/datasets/{study}.nc" for study in CASES]
+    """The default run: every study but those of targets with ``default: false``, what is
+    drawn from them, the accuracy-cost study and the scene's outputs."""
+    outputs = study_datasets(DEFAULT_STUDIES) + output_files(
+        drawn_from(FIGURES, DEFAULT_STUDIES), drawn_from(TABLES, DEFAULT_STUDIES)
+    )
     if RUNGS:
         outputs += list(ACCURACY_COST.values())
     if SCENE:
         outputs += scene_outputs()
-    for name in FIGURES:
-        outputs += [f"results/figures/{name}.pdf", f"results/figures/{name}.png"]
-    for name in TABLES:
-        outputs += [f"results/tables/{name}.csv", f"results/tables/{name}.md"]
     return outputs

@@ -184,3 +184,22 @@ properties:
       that tabulates (checked by workflow/rules/common.smk against the modules present)
     propertyNames: {$ref: "#/$defs/output_name"}
     additionalProperties: {$ref: "#/$defs/output"}
+  targets:
+    type: object
+    description: >
+      target name -> a group of studies that `snakemake --cores 2 NAME` builds, with every
+      figure and table that reads one of them
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [studies]
+      properties:
+        description: {type: string, description: what the target is for}
+        studies:
+          $ref: "#/$defs/study_list"
+          description: the studies of the target
+        default:
+          type: boolean
+          default: true
+          description: "false: the target's studies (unless another target keeps them) and every figure and table that reads one of them stay out of the default run"

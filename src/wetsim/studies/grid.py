@@ -16,6 +16,11 @@ The ``convergence`` section is the accuracy-cost study: for each of its
 representative cases, a ladder of values of each resolution knob (the
 others at the ``default`` preset), and the presets themselves
 (:func:`expand_convergence`).
+
+The ``targets`` section names groups of studies that Snakemake builds on request
+(``snakemake --cores 2 NAME``): a target's datasets and every figure and table that
+reads one of its studies.  A target with ``default: false`` stays out of the default run
+(:func:`expand_targets`, :func:`default_studies`).
 """
 
 import itertools
@@ -167,6 +172,57 @@ def time_limits(config, studies, rungs):
     for rung in rungs:
         limits[rung.case_id] = max(default, limits.get(rung.case_id, 0))
     return limits
+
+
+#: Rules of the workflow: no target may take one of their names.
+RULE_NAMES = ("all", "numba_cache", "solve_case", "accuracy_cost", "study_dataset", "figure",
+              "scene_figure", "table", "scene_cases")
+
+
+@dataclass(frozen=True)
+class Target:
+    """A named target: studies built together on request, in the default run or not."""
+
+    name: str
+    description: str
+    studies: tuple
+    default: bool
+
+
+def expand_targets(config):
+    """``{name: Target}`` of the config's ``targets`` section, its studies checked."""
+    targets = {}
+    for name, entry in (config.get("targets") or {}).items():
+        where = f"targets.{name}"
+        if name in RULE_NAMES:
+            raise ParameterError(f"{where}: {name!r} is the name of a rule of the workflow "
+                                 f"({', '.join(RULE_NAMES)}); choose another")
+        unknown = [study for study in entry["studies"] if study not in config["studies"]]
+        if unknown:
+            raise ParameterError(f"{where}.studies: {unknown[0]!r} is not one of the studies "
+                                 f"({', '.join(config['studies'])})")
+        targets[name] = Target(name, entry.get("description", ""), tuple(entry["studies"]),
+                               bool(entry.get("default", True)))
+    return targets
+
+
+def default_studies(config, targets):
+    """The studies of the default run: all but those only in targets with ``default: false``
+    (``targets``: :func:`expand_targets` of ``config``)."""
+    kept = {study for target in targets.values() if target.default for study in target.studies}
+    apart = {study for target in targets.values() if not target.default
+             for study in target.studies} - kept
+    return [study for study in config["studies"] if study not in apart]
+
+
+def drawn_from(outputs, studies):
+    """The names of ``outputs`` (``{name: [study, ...]}``) drawn from ``studies`` alone."""
+    return [name for name, mine in outputs.items() if set(mine) <= set(studies)]
+
+
+def reading(outputs, studies):
+    """The names of ``outputs`` (``{name: [study, ...]}``) that read one of ``studies``."""
+    return [name for name, mine in outputs.items() if set(mine) & set(studies)]
 
 
 @dataclass(frozen=True)
