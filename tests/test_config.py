@@ -264,9 +264,8 @@ def _schema():
 
 
 def _explicit_resolution_schema():
-    """The resolution's explicit values, defined in the case schema (the config's refers to it)."""
-    case_schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "case.schema.yaml").read_text())
-    return case_schema["$defs"]["resolution"]["else"]["else"]["properties"]
+    """The resolution's explicit values, defined in the config schema (the case's refers to it)."""
+    return _schema()["$defs"]["resolution"]["else"]["else"]["properties"]
 
 
 def test_the_schema_knows_every_key_the_code_accepts():

@@ -77,18 +77,21 @@ def test_the_apparent_angle_converges_under_refinement():
     assert errors[1] < errors[0]
 
 
-def assert_jacobian_is_exact(problem, z, step=1e-6, columns=None):
-    """The problem's Jacobian at ``z`` against central differences of its residual, in
-    ``columns`` (default: all)."""
-    columns = np.arange(len(z)) if columns is None else columns
-    jacobian = problem.jacobian(z)[:, columns]
-    numeric = np.empty_like(jacobian)
-    for i, k in enumerate(columns):
-        plus, minus = z.copy(), z.copy()
-        plus[k] += step
-        minus[k] -= step
-        numeric[:, i] = (problem.residual(plus) - problem.residual(minus)) / (2 * step)
-    assert np.max(np.abs(jacobian - numeric)) < 1e-6 * np.max(np.abs(numeric))
+def assert_jacobian_is_exact(problem, z, blocks=None, step=1e-6, directions=4):
+    """The problem's Jacobian at ``z`` against central differences of its residual along
+    random directions: ``directions`` of them over all unknowns and as many within each of
+    ``blocks`` (index arrays), so that an error in any one block of columns stands out of
+    the others' sum.  The central difference's own error is O(step**2)."""
+    rng = np.random.default_rng(1)
+    jacobian = problem.jacobian(z)
+    supports = [np.arange(len(z))] + list(blocks or [])
+    for support in supports:
+        for _ in range(directions):
+            v = np.zeros(len(z))
+            v[support] = rng.standard_normal(len(support))
+            numeric = (problem.residual(z + step * v) - problem.residual(z - step * v)) / (
+                2 * step)
+            assert np.max(np.abs(jacobian @ v - numeric)) < 1e-6 * np.max(np.abs(numeric))
 
 
 def test_jacobian_is_exact():
@@ -184,11 +187,10 @@ def test_elastic_drop_jacobian_is_exact():
     problem = elastic_drop(THETA_Y, 1.0, 30.0, 0.1, 1000.0, PRESETS["fast"])
     na, ns = problem.n_angles, problem.n_solid
     z = problem.rigid_start() + 1e-4 * np.sin(np.arange(na + 2 * ns))
-    # every other cap direction and u_z (a stride of 2 meets every colour of the three-node
-    # differences), L and dp, every tenth u_x (which enters through u / softness only)
-    columns = np.concatenate([np.arange(0, na - 2, 2), [na - 2, na - 1],
-                              na + np.arange(0, ns, 10), na + ns + np.arange(0, ns, 2)])
-    assert_jacobian_is_exact(problem, z, columns=columns)
+    # the cap's directions, L and dp, u_x (which enters through u / softness only), u_z
+    blocks = [np.arange(0, na - 2), np.array([na - 2, na - 1]), na + np.arange(ns),
+              na + ns + np.arange(ns)]
+    assert_jacobian_is_exact(problem, z, blocks=blocks)
 
 
 def test_a_stiff_layer_gives_the_rigid_drop():

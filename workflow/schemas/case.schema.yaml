@@ -7,90 +7,21 @@ description: >
   names the key and its allowed range. A number may be written as YAML writes it or
   as text ('inf', '1e3'); 'inf' (also '.inf', 'infinity') is infinity where a range
   allows it.
+# A number and a resolution are defined in config.schema.yaml, so that the config (which
+# Snakemake validates at every start) validates without reading another file.
 type: object
 additionalProperties: false
 required: [theta_Y, gamma_SV, substrate]
-$defs:
-  number:
-    description: a number, or a number written as text ('inf', '1e3')
-    type: [number, string]
-    if: {type: string}
-    then:
-      pattern: "^\\s*[-+]?((\\d+\\.?\\d*|\\.\\d+)([eE][-+]?\\d+)?|\\.?[iI][nN][fF]([iI][nN][iI][tT][yY])?)\\s*$"
-  preset:
-    enum: [fast, default, accurate, coarse, fine]
-    description: "a resolution preset (coarse and fine: the old names of fast and accurate)"
-  resolution:
-    description: >
-      dft: a preset (fast, default, accurate; coarse and fine are the old names
-      of fast and accurate), {target_error: rad} (the cheapest setting measured
-      by the accuracy-cost study that meets it), or explicit values over a preset
-      (ranges of wetsim.cases.resolution.Resolution; core < extent is checked there)
-    type: [string, object]
-    if: {type: string}
-    then: {$ref: "#/$defs/preset"}
-    else:
-      if: {required: [target_error]}
-      then:
-        additionalProperties: false
-        properties:
-          target_error:
-            type: number
-            exclusiveMinimum: 0
-            description: the largest error of the angles wanted, rad
-      else:
-        additionalProperties: false
-        properties:
-          preset: {$ref: "#/$defs/preset"}
-          spacing_at_line:
-            type: number
-            exclusiveMinimum: 0
-            maximum: 0.5
-            description: node spacing at the contact line, a
-          growth_ratio:
-            type: number
-            minimum: 1
-            maximum: 2
-            description: ratio of consecutive interface spacings beyond the core
-          solid_growth_ratio:
-            type: number
-            minimum: 1
-            maximum: 2
-            description: ratio of consecutive solid-node spacings beyond the core
-          dft_extent:
-            type: number
-            minimum: 1
-            maximum: 100
-            description: elastic solid, DFT stress within this distance of the line, a
-          core:
-            type: number
-            minimum: 0
-            exclusiveMaximum: 1.0e+8
-            description: arclength of uniform spacing at the line, a (below extent)
-          extent:
-            type: number
-            minimum: 10
-            maximum: 1.0e+8
-            description: arclength of the last interface node (a straight ray beyond), a
-          tolerance:
-            type: number
-            exclusiveMinimum: 0
-            exclusiveMaximum: 1.0e-3
-            description: largest residual at convergence (units of the equations)
-          max_iterations:
-            type: integer
-            minimum: 1
-            description: Newton iterations before giving up
 properties:
   model:
     enum: [analytic, dft]
     default: analytic
     description: "analytic: the wedge model, paper eqs. 3-8; dft: the sharp-kink DFT"
   theta_Y:
-    $ref: "#/$defs/number"
+    $ref: "config.schema.yaml#/$defs/number"
     description: Young's angle, rad, in (0, pi)
   gamma_SV:
-    $ref: "#/$defs/number"
+    $ref: "config.schema.yaml#/$defs/number"
     description: solid-vapour tension / gamma, > 0, with gamma_SL = gamma_SV - cos theta_Y > 0
   substrate:
     type: object
@@ -112,7 +43,7 @@ properties:
           properties:
             kind: {const: rigid}
             theta_S:
-              $ref: "#/$defs/number"
+              $ref: "config.schema.yaml#/$defs/number"
               default: 3.141592653589793
               description: opening angle of the rigid wedge, rad, in (0, pi] (the default, pi, is flat)
       - if: {properties: {kind: {const: elastic}}}
@@ -122,10 +53,10 @@ properties:
           properties:
             kind: {const: elastic}
             softness:
-              $ref: "#/$defs/number"
+              $ref: "config.schema.yaml#/$defs/number"
               description: "gamma/(E a), in [0, inf]; 0 = rigid (dft: at most 1e5)"
             h_over_a:
-              $ref: "#/$defs/number"
+              $ref: "config.schema.yaml#/$defs/number"
               default: inf
               description: layer thickness / a, in (1, inf]; inf = the half-space
             transmission:
@@ -143,16 +74,16 @@ properties:
     description: "a finite 2-D drop (dft, flat solid; docs/theory.md 4.6); absent: the wedge"
     properties:
       half_width:
-        $ref: "#/$defs/number"
+        $ref: "config.schema.yaml#/$defs/number"
         description: half-width / a, in [5, 1e6]
   measure_distance:
-    $ref: "#/$defs/number"
+    $ref: "config.schema.yaml#/$defs/number"
     default: 1.0
     description: arclength (units of a) of the chords that define the angles, > 0
   closure_k:
-    $ref: "#/$defs/number"
+    $ref: "config.schema.yaml#/$defs/number"
     default: 0.477464829275686
     description: prefactor k of the analytic closure eq. 4, > 0 (default 3/(2 pi))
   resolution:
-    $ref: "#/$defs/resolution"
+    $ref: "config.schema.yaml#/$defs/resolution"
     default: default

@@ -18,9 +18,9 @@ $defs:
     description: "a number, a list of numbers, or {linspace|logspace: [start, stop, num]}"
     type: [number, string, array, object]
     if: {type: string}
-    then: {$ref: "case.schema.yaml#/$defs/number"}
+    then: {$ref: "#/$defs/number"}
     minItems: 1
-    items: {$ref: "case.schema.yaml#/$defs/number"}
+    items: {$ref: "#/$defs/number"}
     additionalProperties: false
     minProperties: 1
     maxProperties: 1
@@ -45,7 +45,76 @@ $defs:
     type: integer
     minimum: 1
     description: wall-time limit of one case, s (then the case ends with status time_limit)
-  resolution: {$ref: "case.schema.yaml#/$defs/resolution"}
+  number:
+    description: a number, or a number written as text ('inf', '1e3')
+    type: [number, string]
+    if: {type: string}
+    then:
+      pattern: "^\\s*[-+]?((\\d+\\.?\\d*|\\.\\d+)([eE][-+]?\\d+)?|\\.?[iI][nN][fF]([iI][nN][iI][tT][yY])?)\\s*$"
+  preset:
+    enum: [fast, default, accurate, coarse, fine]
+    description: "a resolution preset (coarse and fine: the old names of fast and accurate)"
+  resolution:
+    description: >
+      dft: a preset (fast, default, accurate; coarse and fine are the old names
+      of fast and accurate), {target_error: rad} (the cheapest setting measured
+      by the accuracy-cost study that meets it), or explicit values over a preset
+      (ranges of wetsim.cases.resolution.Resolution; core < extent is checked there)
+    type: [string, object]
+    if: {type: string}
+    then: {$ref: "#/$defs/preset"}
+    else:
+      if: {required: [target_error]}
+      then:
+        additionalProperties: false
+        properties:
+          target_error:
+            type: number
+            exclusiveMinimum: 0
+            description: the largest error of the angles wanted, rad
+      else:
+        additionalProperties: false
+        properties:
+          preset: {$ref: "#/$defs/preset"}
+          spacing_at_line:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.5
+            description: node spacing at the contact line, a
+          growth_ratio:
+            type: number
+            minimum: 1
+            maximum: 2
+            description: ratio of consecutive interface spacings beyond the core
+          solid_growth_ratio:
+            type: number
+            minimum: 1
+            maximum: 2
+            description: ratio of consecutive solid-node spacings beyond the core
+          dft_extent:
+            type: number
+            minimum: 1
+            maximum: 100
+            description: elastic solid, DFT stress within this distance of the line, a
+          core:
+            type: number
+            minimum: 0
+            exclusiveMaximum: 1.0e+8
+            description: arclength of uniform spacing at the line, a (below extent)
+          extent:
+            type: number
+            minimum: 10
+            maximum: 1.0e+8
+            description: arclength of the last interface node (a straight ray beyond), a
+          tolerance:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1.0e-3
+            description: largest residual at convergence (units of the equations)
+          max_iterations:
+            type: integer
+            minimum: 1
+            description: Newton iterations before giving up
   study_list:
     description: the studies whose datasets the output reads
     type: array
