@@ -2,7 +2,7 @@
 
 Runs a small study (analytic cases, two rigid DFT cases and one coupled DFT case
 at the ``fast`` resolution) through the Snakemake SLURM executor with
-``--profile profiles/slurm`` and, at the same time, locally (``--cores 2``), each in
+``--profile profiles/slurm``, and the same study locally (``--cores 2``), each in
 its own temporary folder, and checks that every case file holds the same values.
 Prints the wall time of both runs (``pytest -s`` shows it).
 
@@ -81,17 +81,12 @@ def cluster():
         pytest.skip(reason)
 
 
-def start(workdir, *args):
-    """Snakemake started in ``workdir``: (process, start time, arguments)."""
+def run(workdir, *args):
+    """Snakemake in ``workdir``: (returncode, output, wall time in s). On a timeout it
+    interrupts Snakemake, which cancels its own SLURM jobs."""
+    start = time.monotonic()
     proc = subprocess.Popen([*SNAKEMAKE, *args], cwd=workdir, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)
-    return proc, time.monotonic(), args
-
-
-def finish(started):
-    """(returncode, output, wall time in s) of a Snakemake that :func:`start` started. On a
-    timeout it interrupts Snakemake, which cancels its own SLURM jobs."""
-    proc, start_time, args = started
     try:
         output, _ = proc.communicate(timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
@@ -102,25 +97,24 @@ def finish(started):
             proc.kill()
             output, _ = proc.communicate()
         pytest.fail(f"snakemake {' '.join(args)} took more than {TIMEOUT} s:\n{output[-3000:]}")
-    return proc.returncode, output, time.monotonic() - start_time
+    return proc.returncode, output, time.monotonic() - start
 
 
 @pytest.fixture(scope="module")
 def runs(cluster, tmp_path_factory):
-    """The study run locally and on the cluster, side by side: {"local": workdir,
-    "slurm": workdir}."""
+    """The study run locally and on the cluster: {"local": workdir, "slurm": workdir}."""
     local = copy_pipeline(tmp_path_factory.mktemp("local"), STUDY, profiles=True)
-    slurm = copy_pipeline(tmp_path_factory.mktemp("slurm"), STUDY, profiles=True)
-    local_run = start(local, "--cores", "2")
-    slurm_run = start(slurm, "--profile", "profiles/slurm", "--slurm-keep-successful-logs")
-    code, output, local_time = finish(local_run)
+    code, output, local_time = run(local, "--cores", "2")
     assert code == 0, output[-3000:]
-    code, output, slurm_time = finish(slurm_run)
+
+    slurm = copy_pipeline(tmp_path_factory.mktemp("slurm"), STUDY, profiles=True)
+    code, output, slurm_time = run(slurm, "--profile", "profiles/slurm",
+                                   "--slurm-keep-successful-logs")
     assert code == 0, output[-3000:]
     (slurm / "snakemake.out").write_text(output)
     n_jobs = len(list((slurm / ".snakemake" / "slurm_logs").rglob("*.log")))
-    print(f"\n[test_slurm {time.strftime('%Y-%m-%d %H:%M %Z')}] study of {N_CASES} cases, "
-          f"both runs at once: SLURM (profiles/slurm, {n_jobs} SLURM jobs) {slurm_time:.0f} s, "
+    print(f"\n[test_slurm {time.strftime('%Y-%m-%d %H:%M %Z')}] study of {N_CASES} cases: "
+          f"SLURM (profiles/slurm, {n_jobs} SLURM jobs) {slurm_time:.0f} s, "
           f"local (--cores 2) {local_time:.0f} s")
     return {"local": local, "slurm": slurm}
 
