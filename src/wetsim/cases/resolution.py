@@ -158,7 +158,7 @@ ALIASES = {"coarse": "fast", "fine": "accurate"}
 #: Error of the angles (rad) that each preset meets on the accuracy-cost study's
 #: representative cases (worst measured: fast 1.9e-3, default 1.3e-3 -- normal
 #: transmission at softness 1000, else 8.6e-4 --, accurate 2.2e-4 -- normal at
-#: softness 1000: 9.4e-4, which converges slowly on its steep solid surface).
+#: softness 1000: 9.4e-4, which converges at order about 0, docs/findings.md).
 PRESET_TARGETS = {"fast": 3e-3, "default": 1e-3, "accurate": 3e-4}
 #: The pipeline's accuracy-cost table as shipped with wetsim (see README).
 MEASURED = "accuracy_cost.csv"
