@@ -208,6 +208,6 @@ tables:
 # table that reads one of them; default: false keeps them out of the default run.
 targets:
   soft_end:
-    description: the vectorial soft end at two scales (24 cases, a few minutes on 2 cores)
+    description: the vectorial soft end at two scales (24 cases of 17-47 s each on a 2-core host)
     studies: [vectorial_soft_end]
     default: false
