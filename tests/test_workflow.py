@@ -218,6 +218,24 @@ def test_second_run_does_nothing(workdir):
     assert planned_jobs(workdir) == {}
 
 
+def test_a_case_file_deleted_by_hand_is_solved_again_with_what_reads_it(workdir, tmp_path):
+    """Every case file is a product of the default run: with one of fig4_dft's deleted, a
+    dry run plans that case, its dataset, and the figures and tables that read it."""
+    case = sorted((workdir / "results" / "cases").glob("dft_*_elastic-normal_s3_h100_*.nc"))
+    assert len(case) == 1
+    kept = shutil.copy2(case[0], tmp_path / case[0].name)
+    case[0].unlink()
+    try:
+        jobs = planned_jobs(workdir)
+    finally:
+        shutil.copy2(kept, case[0])          # the same file and time: nothing else to redo
+    readers = {kind: sum("fig4_dft" in entry["studies"] for entry in TINY[kind].values())
+               for kind in ("figures", "tables")}
+    assert jobs == {"solve_case": 1, "study_dataset": 1, "figure": readers["figures"],
+                    "table": readers["tables"]}
+    assert planned_jobs(workdir) == {}
+
+
 def test_a_change_of_solver_code_reruns_only_the_cases_of_that_solver(workdir, tmp_path):
     """With the layer's kernels changed (a copy of the package first on the path), only the
     elastic cases."""

@@ -151,18 +151,30 @@ def output_files(figures, tables):
 
 
 def target_outputs(target):
-    """A named target: the datasets of its studies and every figure and table that reads
-    one of them (Snakemake builds the other studies those read)."""
-    return study_datasets(target.studies) + output_files(
-        reading(FIGURES, target.studies), reading(TABLES, target.studies)
+    """A named target: the case files and datasets of its studies and every figure and
+    table that reads one of them (Snakemake builds the other studies those read)."""
+    return (
+        unique(study_cases(target.studies))
+        + study_datasets(target.studies)
+        + output_files(reading(FIGURES, target.studies), reading(TABLES, target.studies))
     )
+
+
+def unique(paths):
+    """``paths`` without repeats, in their order (a case shared by studies is one file)."""
+    return list(dict.fromkeys(paths))
 
 
 def all_outputs():
     """The default run: every study but those of targets with ``default: false``, what is
-    drawn from them, the accuracy-cost study and the scene's outputs."""
-    outputs = study_datasets(DEFAULT_STUDIES) + output_files(
-        drawn_from(FIGURES, DEFAULT_STUDIES), drawn_from(TABLES, DEFAULT_STUDIES)
+    drawn from them, the accuracy-cost study and the scene's outputs.  Every case file is
+    a product of its own, so that one deleted by hand is solved again (and what reads it
+    redone), though its dataset is newer than the files that remain."""
+    cases = study_cases(DEFAULT_STUDIES) + [f"results/cases/{r.case_id}.nc" for r in RUNGS]
+    outputs = (
+        unique(cases)
+        + study_datasets(DEFAULT_STUDIES)
+        + output_files(drawn_from(FIGURES, DEFAULT_STUDIES), drawn_from(TABLES, DEFAULT_STUDIES))
     )
     if RUNGS:
         outputs += list(ACCURACY_COST.values())
