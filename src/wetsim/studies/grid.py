@@ -181,10 +181,10 @@ RULE_NAMES = ("all", "numba_cache", "solve_case", "accuracy_cost", "study_datase
 
 @dataclass(frozen=True)
 class Target:
-    """A named target: studies built together on request, in the default run or not."""
+    """A named target: studies built together on request, in the default run or not (its
+    ``description`` in the config is for the reader)."""
 
     name: str
-    description: str
     studies: tuple
     default: bool
 
@@ -201,8 +201,7 @@ def expand_targets(config):
         if unknown:
             raise ParameterError(f"{where}.studies: {unknown[0]!r} is not one of the studies "
                                  f"({', '.join(config['studies'])})")
-        targets[name] = Target(name, entry.get("description", ""), tuple(entry["studies"]),
-                               bool(entry.get("default", True)))
+        targets[name] = Target(name, tuple(entry["studies"]), bool(entry.get("default", True)))
     return targets
 
 
