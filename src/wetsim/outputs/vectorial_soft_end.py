@@ -116,7 +116,7 @@ def balance_sentence(rows):
             f"{number(max(abs(r['delta_theta_S_corner']) for r in mine))} rad on theta_S and "
             f"{number(max(r['delta_tilt_corner'] for r in mine))} rad on the tilts (error "
             f"estimate up to {number(max(r['theta_S_at_corner_error'] for r in mine))}); "
-            f"eq. 8 differs from it by up to "
+            f"eq. 8 differs from the DFT by up to "
             f"{number(max(abs(r['theta_S_eq8'] - r['theta_S_at_corner']) for r in mine))} "
             f"rad on theta_S at the corner and "
             f"{number(max(abs(r['theta_L_eq8'] - r['theta_L']) for r in mine))} rad on "
