@@ -13,7 +13,7 @@ def raise_on_floating_point_errors():
 #: pytest-xdist (one file at a time each, --dist=loadfile) start them first, so that the
 #: many quick files fill in around them and both workers finish together.
 SLOW_FILES = ("test_slurm.py", "test_workflow.py", "test_report.py", "test_drop.py",
-              "test_lens.py", "test_benchmarks.py", "test_provenance.py", "test_coupled.py",
+              "test_lens.py", "test_benchmarks.py", "test_provenance.py", "test_coupled.py", "test_tip.py",
               "test_corner.py", "test_cf.py", "test_accuracy.py", "test_docs.py")
 
 

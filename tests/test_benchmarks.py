@@ -7,6 +7,7 @@ repository root is not on the test's path), so a new one fails here
 until it has a ``--quick`` mode and an entry in :data:`OUTPUTS`.
 """
 
+import importlib
 import pkgutil
 import shutil
 import subprocess
@@ -14,6 +15,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import xarray as xr
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Modules of the package that are not benchmarks.
@@ -24,6 +26,7 @@ BENCHMARKS = sorted(m.name for m in pkgutil.iter_modules([str(ROOT / "benchmarks
 OUTPUTS = {
     "bench_interface": ["interface_quick.json", "interface_quick.md"],
     "bench_release": ["release_quick.json", "release_quick.md"],
+    "moved": ["moved_quick.csv", "moved_quick.md"],
     "bench_scaling": ["scaling_quick.json", "scaling_quick.md", "scaling_quick.png",
                       "scaling_quick_table.csv", "scaling_quick_table.md"],
     "numpy_reference": ["coupled_residual_quick.json", "coupled_residual_quick.md"],
@@ -33,6 +36,8 @@ OUTPUTS = {
 }
 #: An analytic case, solved once for the comparison of ``same_numbers``.
 CASE = "model: analytic\ntheta_Y: 0.96\ngamma_SV: 1.0\nsubstrate: {kind: rigid}\n"
+#: A DFT case (its theta_L has an error estimate), for ``moved``.
+DFT_CASE = CASE.replace("analytic", "dft") + "resolution: fast\n"
 
 
 def run(*args, env=None):
@@ -45,17 +50,42 @@ def extra_arguments(name, tmp_path):
     own ``src``), two folders of case files."""
     if name == "bench_release":
         return ["--release-src", str(ROOT / "src")]
-    if name == "same_numbers":
-        (tmp_path / "case.yaml").write_text(CASE)
-        folders = [tmp_path / "a", tmp_path / "b"]
-        for folder in folders:
-            folder.mkdir()
-        solved = run("-m", "wetsim.cli", "solve", str(tmp_path / "case.yaml"), "-o",
-                     str(folders[0] / "case.nc"))
-        assert solved.returncode == 0, solved.stderr
-        shutil.copy(folders[0] / "case.nc", folders[1] / "case.nc")
-        return ["--compare", *map(str, folders)]
+    if name in ("same_numbers", "moved"):
+        return ["--compare", *map(str, two_folders(tmp_path, DFT_CASE if name == "moved"
+                                                   else CASE))]
     return []
+
+
+def two_folders(tmp_path, case):
+    """Two folders holding the same case file, solved once."""
+    (tmp_path / "case.yaml").write_text(case)
+    folders = [tmp_path / "a", tmp_path / "b"]
+    for folder in folders:
+        folder.mkdir()
+    solved = run("-m", "wetsim.cli", "solve", str(tmp_path / "case.yaml"), "-o",
+                 str(folders[0] / "case.nc"))
+    assert solved.returncode == 0, solved.stderr
+    shutil.copy(folders[0] / "case.nc", folders[1] / "case.nc")
+    return folders
+
+
+def test_moved_measures_a_change_in_error_bars(tmp_path, monkeypatch):
+    """``moved`` reads a change of theta_L of three error estimates as 3, and a case that
+    stopped converging as a status change."""
+    monkeypatch.syspath_prepend(str(ROOT))
+    moved = importlib.import_module("benchmarks.moved")
+    first, second = two_folders(tmp_path, DFT_CASE)
+    with xr.open_dataset(first / "case.nc") as case:
+        changed = case.load()
+    changed["theta_L"] = changed["theta_L"] + 3.0 * changed["theta_L_error"]
+    changed.to_netcdf(second / "case.nc")
+    changed.attrs["status"] = "stagnation"
+    changed.to_netcdf(second / "stopped.nc")
+    shutil.copy(first / "case.nc", first / "stopped.nc")
+    rows, statuses, unmatched = moved.compare_folders(first, second)
+    assert [row["result"] for row in rows] == ["theta_L"]
+    assert rows[0]["change_over_error"] == pytest.approx(3.0, rel=1e-9)
+    assert statuses == [("stopped", "converged", "stagnation")] and unmatched == []
 
 
 def test_every_benchmark_is_listed():

@@ -257,6 +257,16 @@ def test_bad_resolution_names_the_key(resolution, schema_says, code_says):
         code_check(config)
 
 
+def test_a_uniform_solid_that_never_reaches_the_line_spacing_is_refused():
+    """With solid_growth_ratio 1 the tip's spacing would never grow (docs/theory.md (M3a))."""
+    with pytest.raises(ParameterError, match=r"resolution\.solid_spacing_at_line = 0\.001 is "
+                       r"below spacing_at_line = 0\.05, which solid_growth_ratio = 1 never"):
+        resolution_from({"solid_growth_ratio": 1.0})
+    uniform = resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 0.05})
+    nodes = uniform.solid_arclengths(2.0, 6.0)
+    assert [round(b - a, 12) for a, b in zip(nodes, nodes[1:])] == [0.05] * 40
+
+
 # -- the schema and the Python validation accept the same keys and ranges -------------
 
 def _schema():
@@ -285,6 +295,7 @@ def test_the_schema_knows_every_key_the_code_accepts():
 RESOLUTION_EDGES = [
     ("spacing_at_line", v) for v in (0.0, 1e-9, 1.0, 1.0 + 1e-9)] + [
     (k, v) for k in ("growth_ratio", "solid_growth_ratio") for v in (1 - 1e-9, 1.0, 4.0, 4 + 1e-9)] + [
+    ("solid_spacing_at_line", v) for v in (0.0, 1e-9, 0.5, 0.5 + 1e-9)] + [
     ("dft_extent", v) for v in (1 - 1e-9, 1.0, 100.0, 100 + 1e-7)] + [
     ("core", v) for v in (-1e-9, 0.0, 10.0)] + [
     ("extent", v) for v in (10 - 1e-9, 10.0, 1e8, 1e8 * (1 + 1e-9))] + [
@@ -295,14 +306,16 @@ RESOLUTION_EDGES = [
 @pytest.mark.parametrize("key, value", RESOLUTION_EDGES)
 def test_schema_and_code_agree_on_the_resolution_ranges(key, value):
     """Either both accept a value or both refuse it, at each bound of each range."""
-    config = _edit(("studies", "fig2", "resolution"), {key: value})
+    # a uniform solid (ratio 1) starts at the line's own spacing, which the code checks
+    spec = {key: value, **({"solid_spacing_at_line": 0.05} if key == "solid_growth_ratio" else {})}
+    config = _edit(("studies", "fig2", "resolution"), spec)
     try:
         schema_check(config)
         schema_accepts = True
     except WorkflowError:
         schema_accepts = False
     try:
-        resolution = resolution_from({key: value})
+        resolution = resolution_from(spec)
         code_accepts = True
     except ParameterError:
         code_accepts = False
@@ -335,6 +348,7 @@ DOCUMENTED_KEYS = {
         "ladders": {"refinement": [0.5, 1, 2], "spacing_at_line": [0.2, 0.1, 0.05],
                     "growth_ratio": [1.12, 1.06, 1.03], "extent": [250, 500, 1000],
                     "solid_growth_ratio": [1.48, 1.24, 1.12], "dft_extent": [1.5, 3, 6],
+                    "solid_spacing_at_line": [4e-3, 2e-3, 1e-3],
                     "tolerance": [1e-5, 1e-7, 1e-9]}}),
     "figures": (("figures",), {name: {"studies": ["s"]} for name in (
         "fig1_profiles", "fig1c_saturation", "fig2_liquid_vs_solid_angle",
@@ -363,7 +377,8 @@ DOCUMENTED_KEYS = {
     **{f"resolution.{key}": (("studies", "s", "resolution"), {key: value}) for key, value in (
         ("spacing_at_line", 0.1), ("growth_ratio", 1.06), ("core", 2.0),
         ("extent", 1000.0), ("solid_growth_ratio", 1.24), ("dft_extent", 3.0),
-        ("tolerance", 1e-9), ("max_iterations", 40), ("target_error", 1e-3))},
+        ("tolerance", 1e-9), ("max_iterations", 40), ("target_error", 1e-3),
+        ("solid_spacing_at_line", 2e-3))},
 }
 #: More documented keys: a study's description, and the preset that explicit resolution
 #: values apply over (wetsim.cases.resolution).

@@ -91,6 +91,11 @@ $defs:
             minimum: 1
             maximum: 2
             description: ratio of consecutive solid-node spacings beyond the core
+          solid_spacing_at_line:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.5
+            description: elastic solid, node spacing at the ridge's tip (growing by solid_growth_ratio up to spacing_at_line), a
           dft_extent:
             type: number
             minimum: 1
@@ -227,6 +232,7 @@ properties:
           growth_ratio: {$ref: "#/$defs/ladder"}
           extent: {$ref: "#/$defs/ladder"}
           solid_growth_ratio: {$ref: "#/$defs/ladder"}
+          solid_spacing_at_line: {$ref: "#/$defs/ladder"}
           dft_extent: {$ref: "#/$defs/ladder"}
           tolerance: {$ref: "#/$defs/ladder"}
   closure_k:

@@ -6,8 +6,9 @@ potentials vary on the scale of the cut-off a), then growing by
 ``growth_ratio`` per node out to ``extent``, where a straight ray takes
 over.  ``tolerance`` is the residual at which Newton stops.  On an elastic
 solid the DFT stress acts within ``dft_extent`` of the line (the continuum
-stress beyond), on solid nodes that grow by ``solid_growth_ratio``.
-Lengths in a.
+stress beyond), on solid nodes that grow by ``solid_growth_ratio``: from
+``solid_spacing_at_line`` at the ridge's tip up to ``spacing_at_line``, and again
+beyond the core (docs/theory.md section 7.2).  Lengths in a.
 
 Presets trade accuracy against time (``wetsim.cases.resolution.PRESETS``); a case
 names a preset, gives the values, or asks for an error
@@ -50,6 +51,7 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
+    solid_spacing_at_line: float = 2e-3  # elastic solid: node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {
@@ -61,18 +63,26 @@ class Resolution:
             "tolerance": 0.0 < self.tolerance < 1e-3,
             "dft_extent": 1.0 <= self.dft_extent <= 100.0,
             "max_iterations": isinstance(self.max_iterations, int) and self.max_iterations >= 1,
+            "solid_spacing_at_line": 0.0 < self.solid_spacing_at_line <= 1.0,
         }
         allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 4]",
                    "solid_growth_ratio": "[1, 4]",
                    "core": "[0, extent)", "extent": "[10, 1e8]", "tolerance": "(0, 1e-3)",
-                   "dft_extent": "[1, 100]", "max_iterations": "integer >= 1"}
+                   "dft_extent": "[1, 100]", "max_iterations": "integer >= 1",
+                   "solid_spacing_at_line": "(0, 1]"}
         for name, ok in checks.items():
             if not ok:
                 raise ParameterError(f"resolution.{name} = {getattr(self, name)!r} is outside "
                                      f"the allowed range {allowed[name]}")
+        if self.solid_growth_ratio == 1.0 and self.solid_spacing_at_line < self.spacing_at_line:
+            raise ParameterError(
+                f"resolution.solid_spacing_at_line = {self.solid_spacing_at_line!r} is below "
+                f"spacing_at_line = {self.spacing_at_line!r}, which solid_growth_ratio = 1 never "
+                f"grows to: give solid_spacing_at_line >= spacing_at_line, or a ratio above 1")
 
     def arclengths(self, growth_ratio=None, extent=None, capped_until=0.0, cap=math.inf):
-        """Node arclengths ``s_0 = 0 < s_1 < ... <= extent`` from the contact line, in a.
+        """Node arclengths ``s_0 = 0 < s_1 < ... <= extent`` from the contact line, in a
+        (docs/theory.md (M3)).
 
         ``growth_ratio`` and ``extent`` default to the interface's; the
         spacing stays at most ``cap`` out to ``capped_until`` (the elastic
@@ -108,10 +118,26 @@ class Resolution:
         """Arclengths of the elastic solid's nodes from the line out to ``extent``: the
         interface's rule (uniform out to ``core``, the interface's by default) with the
         solid's growth ratio, the spacing at most ``DFT_MAX_SPACING`` within
-        ``dft_extent``, where the DFT stress is evaluated."""
+        ``dft_extent``, where the DFT stress is evaluated; graded at the ridge's tip
+        (:meth:`tip_arclengths`)."""
         nodes = self if core is None else replace(self, core=core)
-        return nodes.arclengths(self.solid_growth_ratio, extent, capped_until=dft_extent,
-                                cap=DFT_MAX_SPACING)
+        return self.tip_arclengths(nodes.arclengths(self.solid_growth_ratio, extent,
+                                                    capped_until=dft_extent,
+                                                    cap=DFT_MAX_SPACING))
+
+    def tip_arclengths(self, s):
+        """The solid's nodes ``s`` graded towards the line, docs/theory.md (M3a): spacings
+        ``solid_spacing_at_line * ratio**k`` (the solid's ratio) while below
+        ``spacing_at_line``, stretched (by at most one spacing over their sum) so that they
+        end on a node of ``s``; ``s`` itself beyond."""
+        if self.solid_spacing_at_line >= self.spacing_at_line:
+            return s
+        steps = [self.solid_spacing_at_line]
+        while steps[-1] * self.solid_growth_ratio < self.spacing_at_line:
+            steps.append(steps[-1] * self.solid_growth_ratio)
+        graded = np.cumsum(steps)
+        end = min(int(np.searchsorted(s, graded[-1] * (1 - 1e-12))), len(s) - 1)
+        return np.concatenate([[0.0], graded * (s[end] / graded[-1]), s[end + 1:]])
 
     @staticmethod
     def resolves_dft(spacing):
@@ -122,6 +148,7 @@ class Resolution:
     def refined(self, factor=2):
         """Spacings divided by ``factor`` (growth ratio to the power 1/factor)."""
         return replace(self, spacing_at_line=self.spacing_at_line / factor,
+                       solid_spacing_at_line=self.solid_spacing_at_line / factor,
                        growth_ratio=self.growth_ratio ** (1.0 / factor),
                        solid_growth_ratio=self.solid_growth_ratio ** (1.0 / factor))
 
@@ -142,11 +169,8 @@ class Resolution:
 #: ``default`` and ``accurate`` (= default refined twice) are two points of the
 #: accuracy-cost study's refinement ladder; ``fast`` is the combination of its
 #: ladder values that the study proposed for an error of 3e-3 rad (the knobs'
-#: errors added up), with the interface extent kept, and measured on the
-#: representative cases (2026-12-14): theta_L within 1.8e-3 and theta_S within
-#: 1.9e-3 of the references, where the 0.2 ``fast`` (default refined by 0.5)
-#: missed 3e-3 (3.4e-3 and 6.3e-3, vectorial, softness 1000).  The DFT/continuum
-#: hand-over at 3 a costs at most 2.5e-4 rad, a tolerance of 1e-9 less than 1e-10.
+#: errors added up), with the interface extent kept; their measured errors are the
+#: shipped table's (:data:`MEASURED`, docs/theory.md section 7.2).
 PRESETS = {
     "fast": Resolution(growth_ratio=1.06, solid_growth_ratio=1.24, dft_extent=3.0,
                        tolerance=1e-9),
@@ -155,10 +179,8 @@ PRESETS = {
 }
 #: Earlier names of the presets, still accepted.
 ALIASES = {"coarse": "fast", "fine": "accurate"}
-#: Error of the angles (rad) that each preset meets on the accuracy-cost study's
-#: representative cases (worst measured: fast 1.9e-3, default 1.3e-3 -- normal
-#: transmission at softness 1000, else 8.6e-4 --, accurate 2.2e-4 -- normal at
-#: softness 1000: 9.4e-4, which converges at order about 0, docs/findings.md).
+#: Error of the angles (rad) that each preset is to meet on the accuracy-cost study's
+#: representative cases (measured: the shipped table, :data:`MEASURED`).
 PRESET_TARGETS = {"fast": 3e-3, "default": 1e-3, "accurate": 3e-4}
 #: The pipeline's accuracy-cost table as shipped with wetsim (see README).
 MEASURED = "accuracy_cost.csv"
@@ -219,7 +241,8 @@ def setting_for_error(target_error, kind, where="resolution"):
 #: error-estimate resolution (twice the spacing, :meth:`Resolution.refined` by 0.5) is one.
 CASE_RANGES = {"spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]"),
                "growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
-               "solid_growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]")}
+               "solid_growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
+               "solid_spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]")}
 
 
 def resolution_from(spec, where="resolution", kind="rigid"):

@@ -60,7 +60,8 @@ PRESET_COLUMNS = ("target_error", "reachable", "predicted_error", *SPACING_KNOBS
 
 #: The colour of each knob's ladder in the figure.
 KNOB_COLORS = {"refinement": "k", "spacing_at_line": "C0", "growth_ratio": "C1", "extent": "C2",
-               "solid_growth_ratio": "C3", "dft_extent": "C4", "tolerance": "C5"}
+               "solid_growth_ratio": "C3", "dft_extent": "C4", "tolerance": "C5",
+               "solid_spacing_at_line": "C6"}
 
 
 def accuracy_table(rungs, cases, costs):

@@ -10,7 +10,7 @@ three finest, or 2 on a two-rung ladder, :func:`extrapolate`):
     f_ref = f_n + (f_n - f_{n-1}) / (r^p - 1).
 
 The knobs' errors add up to first order over the independent knobs
-(:data:`SPACING_KNOBS`, :data:`OTHER_KNOBS`); ``refinement`` moves the three
+(:data:`SPACING_KNOBS`, :data:`OTHER_KNOBS`); ``refinement`` moves the four
 spacing knobs at once.  The rungs that no other beats in both time and error
 are the Pareto front (:func:`pareto_front`).  The table of the rungs against
 their reference, the presets the ladders propose and the figure are the
@@ -23,7 +23,7 @@ import numpy as np
 
 #: Knobs whose corrections add up to the case's reference; refinement moves the
 #: spacing knobs together.
-SPACING_KNOBS = ("spacing_at_line", "growth_ratio", "solid_growth_ratio")
+SPACING_KNOBS = ("spacing_at_line", "growth_ratio", "solid_growth_ratio", "solid_spacing_at_line")
 OTHER_KNOBS = ("extent", "dft_extent", "tolerance")
 #: Bounds of the observed order of a ladder (noise at round-off gives any number).
 ORDER_RANGE = (0.5, 4.0)

@@ -243,7 +243,7 @@ class Rung:
 
 
 #: Knobs that act only on an elastic solid.
-ELASTIC_KNOBS = ("solid_growth_ratio", "dft_extent")
+ELASTIC_KNOBS = ("solid_growth_ratio", "solid_spacing_at_line", "dft_extent")
 
 
 def rung_resolution(knob, value):

@@ -1,0 +1,91 @@
+"""Moved: what a change of the numerics moved each result by, against its error bar.
+
+Compares the case files of two folders (for instance the ``results/cases`` of two full
+runs of the default study, before and after a change of the discretisation): for every
+case that converged in both, each result that carries an error estimate
+(:data:`ESTIMATED`: ``theta_L``, ``theta_S``, ``ridge_height`` and the angles at the
+corner), its change, both error estimates and the change over the first folder's
+estimate; and the cases whose status changed or that are in one folder only.  Writes
+``moved.csv`` and ``.md`` (one row per result, the largest change over its error first)
+and prints a summary.
+
+Run from the repository root::
+
+    python -m benchmarks.moved --compare /old/results/cases results/cases
+"""
+
+import math
+from pathlib import Path
+
+import xarray as xr
+
+from benchmarks.harness import parser, stem, write_table
+
+#: Results with a Richardson estimate (variable ``<name>_error``) in a case file.
+ESTIMATED = ("theta_L", "theta_S", "ridge_height", "theta_L_at_corner", "theta_S_at_corner")
+COLUMNS = ["case_id", "result", "before", "after", "change", "error_before", "error_after",
+           "change_over_error"]
+
+
+def _scalar(dataset, name):
+    return float(dataset[name].values.ravel()[0])
+
+
+def compare_files(first, second):
+    """``(status before, status after, rows)``: a row of :data:`COLUMNS` for each result
+    of :data:`ESTIMATED` that both files hold, when both converged."""
+    with xr.open_dataset(first) as a, xr.open_dataset(second) as b:
+        statuses = a.attrs["status"], b.attrs["status"]
+        rows = []
+        if statuses != ("converged", "converged"):
+            return (*statuses, rows)
+        for name in ESTIMATED:
+            if f"{name}_error" not in a or f"{name}_error" not in b:
+                continue
+            before, after = _scalar(a, name), _scalar(b, name)
+            error = _scalar(a, f"{name}_error")
+            change = after - before
+            rows.append(dict(case_id=Path(first).stem, result=name, before=before, after=after,
+                             change=change, error_before=error,
+                             error_after=_scalar(b, f"{name}_error"),
+                             change_over_error=abs(change) / error if error > 0 else math.inf))
+        return (*statuses, rows)
+
+
+def compare_folders(first, second):
+    """``(rows, status changes, case ids in one folder only)`` of two folders of case
+    files; rows sorted by the change over the error, largest first."""
+    a = {path.stem: path for path in Path(first).glob("*.nc")}
+    b = {path.stem: path for path in Path(second).glob("*.nc")}
+    rows, changed = [], []
+    for case_id in sorted(a.keys() & b.keys()):
+        before, after, case_rows = compare_files(a[case_id], b[case_id])
+        rows += case_rows
+        if before != after:
+            changed.append((case_id, before, after))
+    rows.sort(key=lambda row: -row["change_over_error"])
+    return rows, changed, sorted(a.keys() ^ b.keys())
+
+
+def main(argv=None):
+    arguments = parser(__doc__)
+    arguments.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), type=Path,
+                           required=True, help="two folders of case files")
+    args = arguments.parse_args(argv)
+    rows, changed, unmatched = compare_folders(*args.compare)
+    write_table(args.output_dir, stem("moved", args.quick), (COLUMNS, rows))
+    beyond = [row for row in rows if row["change_over_error"] > 1.0]
+    cases = {row["case_id"] for row in rows}
+    print(f"{len(rows)} results of {len(cases)} cases converged in both: {len(beyond)} moved "
+          f"by more than their error estimate before")
+    for row in rows[:10]:
+        print(f"  {row['case_id']} {row['result']}: {row['before']:.7g} -> {row['after']:.7g} "
+              f"(change {row['change']:.2g}, error {row['error_before']:.2g} before, "
+              f"{row['error_after']:.2g} after)")
+    for case_id, before, after in changed:
+        print(f"  {case_id}: status {before} -> {after}")
+    print(f"{len(unmatched)} case files in one folder only")
+
+
+if __name__ == "__main__":
+    main()
