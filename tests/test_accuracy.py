@@ -8,15 +8,18 @@ error is the distance to the extrapolation of two finer solves.
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from wetsim.cases.case import ParameterError, case_from_mapping
-from wetsim.cases.resolution import PRESETS
+from wetsim.cases.resolution import PRESETS, measured_rows
 from wetsim.cases.solver import solve_case
 from wetsim.outputs import accuracy_cost
 from wetsim.studies import accuracy
+from wetsim.studies.grid import expand_config
 
 
 @pytest.mark.parametrize("preset", ["fast", "default"])
@@ -143,3 +146,24 @@ def test_proposed_presets_are_the_cheapest_combinations_that_meet_each_target():
     assert tight["predicted_error"] == pytest.approx(1.5e-4)
     assert not impossible["reachable"]
     assert (impossible["spacing_at_line"], impossible["extent"]) == (0.025, 4000)
+
+
+#: Rungs of the shipped table that the test below solves again: (label, knob, value),
+#: cheap ones (a rigid solid; an elastic one whose solid is graded at the tip, (M3a)).
+SHIPPED_RUNGS = [("flat_tY0.96", "spacing_at_line", "0.2"),
+                 ("normal_s10", "refinement", "0.5")]
+
+
+@pytest.mark.parametrize("label, knob, value", SHIPPED_RUNGS)
+def test_the_shipped_accuracy_table_is_what_the_code_computes(label, knob, value):
+    """``wetsim/data/accuracy_cost.csv`` (which ``{target_error: ...}`` reads) holds this
+    code's numbers: a rung solved again gives its theta_L and theta_S to 1e-9 rad.  A change
+    of the numerics that moves them fails here until the table is regenerated (README)."""
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    _, rungs = expand_config(config)
+    rung = next(r for r in rungs if (r.label, r.knob, str(r.value)) == (label, knob, value))
+    row = next(r for r in measured_rows() if (r["label"], r["knob"], r["value"]) == (
+        label, knob, value))
+    result = solve_case(rung.case)
+    for name in ("theta_L", "theta_S"):
+        assert result.values[name] == pytest.approx(float(row[name]), abs=1e-9), name

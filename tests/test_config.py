@@ -263,7 +263,7 @@ def test_a_uniform_solid_that_never_reaches_the_line_spacing_is_refused():
                        r"below spacing_at_line = 0\.05, which solid_growth_ratio = 1 never"):
         resolution_from({"solid_growth_ratio": 1.0})
     uniform = resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 0.05})
-    nodes = uniform.solid_arclengths(2.0, 6.0)
+    nodes = uniform.solid_arclengths(2.0, 6.0, softness=1e3)
     assert [round(b - a, 12) for a, b in zip(nodes, nodes[1:])] == [0.05] * 40
 
 

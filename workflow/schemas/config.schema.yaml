@@ -95,7 +95,7 @@ $defs:
             type: number
             exclusiveMinimum: 0
             maximum: 0.5
-            description: elastic solid, node spacing at the ridge's tip (growing by solid_growth_ratio up to spacing_at_line), a
+            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line)
           dft_extent:
             type: number
             minimum: 1

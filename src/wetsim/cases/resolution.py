@@ -6,9 +6,10 @@ potentials vary on the scale of the cut-off a), then growing by
 ``growth_ratio`` per node out to ``extent``, where a straight ray takes
 over.  ``tolerance`` is the residual at which Newton stops.  On an elastic
 solid the DFT stress acts within ``dft_extent`` of the line (the continuum
-stress beyond), on solid nodes that grow by ``solid_growth_ratio``: from
-``solid_spacing_at_line`` at the ridge's tip up to ``spacing_at_line``, and again
-beyond the core (docs/theory.md section 7.2).  Lengths in a.
+stress beyond), on solid nodes that grow by ``solid_growth_ratio``: from a spacing
+in proportion to the ridge tip's length a/softness (at least ``solid_spacing_at_line``)
+up to ``spacing_at_line``, and again beyond the core (docs/theory.md section 7.2).
+Lengths in a.
 
 Presets trade accuracy against time (``wetsim.cases.resolution.PRESETS``); a case
 names a preset, gives the values, or asks for an error
@@ -37,6 +38,10 @@ HALF_SPACE_EXTENT = 10.0
 #: (6 a by default) and where the node spacing is at most DFT_MAX_SPACING (a); the
 #: continuum Laplace stress elsewhere.
 DFT_MAX_SPACING = 0.25
+#: The ridge's tip turns over about a/softness (docs/theory.md (M3c)); a tip at least this
+#: long (a) is resolved by ``spacing_at_line``, the solid's nodes at a shorter one are
+#: graded towards a spacing in proportion (M3a): with the default spacing, a tenth of the tip.
+TIP_RESOLVED = 0.5
 
 
 @dataclass(frozen=True)
@@ -51,7 +56,7 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
-    solid_spacing_at_line: float = 2e-3  # elastic solid: node spacing at the ridge's tip, a
+    solid_spacing_at_line: float = 2e-3  # elastic solid: smallest node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {
@@ -114,25 +119,33 @@ class Resolution:
             return HALF_SPACE_EXTENT * max(self.extent, load_width)
         return max(self.extent, SOLID_EXTENT_IN_H * h_over_a, 4.0 * load_width)
 
-    def solid_arclengths(self, extent, dft_extent, core=None):
+    def solid_arclengths(self, extent, dft_extent, softness, core=None):
         """Arclengths of the elastic solid's nodes from the line out to ``extent``: the
         interface's rule (uniform out to ``core``, the interface's by default) with the
         solid's growth ratio, the spacing at most ``DFT_MAX_SPACING`` within
         ``dft_extent``, where the DFT stress is evaluated; graded at the ridge's tip
-        (:meth:`tip_arclengths`)."""
+        (:meth:`tip_arclengths`) for the ``softness`` gamma/(E a)."""
         nodes = self if core is None else replace(self, core=core)
         return self.tip_arclengths(nodes.arclengths(self.solid_growth_ratio, extent,
                                                     capped_until=dft_extent,
-                                                    cap=DFT_MAX_SPACING))
+                                                    cap=DFT_MAX_SPACING), softness)
 
-    def tip_arclengths(self, s):
+    def tip_spacing(self, softness):
+        """The solid's spacing at the line, docs/theory.md (M3a): ``spacing_at_line`` times
+        the ridge tip's length a/softness (M3c) over ``TIP_RESOLVED``, kept between
+        ``solid_spacing_at_line`` and ``spacing_at_line``."""
+        wanted = self.spacing_at_line / (softness * TIP_RESOLVED) if softness > 0 else math.inf
+        return min(self.spacing_at_line, max(self.solid_spacing_at_line, wanted))
+
+    def tip_arclengths(self, s, softness):
         """The solid's nodes ``s`` graded towards the line, docs/theory.md (M3a): spacings
-        ``solid_spacing_at_line * ratio**k`` (the solid's ratio) while below
+        :meth:`tip_spacing` ``* ratio**k`` (the solid's ratio) while below
         ``spacing_at_line``, stretched (by at most one spacing over their sum) so that they
         end on a node of ``s``; ``s`` itself beyond."""
-        if self.solid_spacing_at_line >= self.spacing_at_line:
+        first = self.tip_spacing(softness)
+        if first >= self.spacing_at_line:
             return s
-        steps = [self.solid_spacing_at_line]
+        steps = [first]
         while steps[-1] * self.solid_growth_ratio < self.spacing_at_line:
             steps.append(steps[-1] * self.solid_growth_ratio)
         graded = np.cumsum(steps)

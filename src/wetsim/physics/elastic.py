@@ -407,7 +407,7 @@ class ElasticProblem:
         the free interface of :class:`WedgeLiquid`."""
         dft_extent = resolution.dft_extent
         extent = resolution.solid_extent(h_over_a)
-        s = resolution.solid_arclengths(extent, dft_extent)
+        s = resolution.solid_arclengths(extent, dft_extent, softness)
         # the contact line is node c, at x = 0
         solid = ElasticSolid(np.concatenate([-s[:0:-1], s]), len(s) - 1, theta_Y, gamma_SV,
                              h_over_a, extent, resolution, dft_extent)

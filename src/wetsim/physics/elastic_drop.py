@@ -108,8 +108,8 @@ def elastic_drop(theta_Y, gamma_SV, half_width, softness, h_over_a, resolution):
     extent = resolution.solid_extent(h_over_a, load_width=half_width)
     dft_extent = max(resolution.dft_extent, FORCE_WINDOW)
     core = max(resolution.core, SOLID_CORE)
-    wet = resolution.solid_arclengths(half_width, dft_extent, core)
-    dry = resolution.solid_arclengths(extent, dft_extent, core)
+    wet = resolution.solid_arclengths(half_width, dft_extent, softness, core)
+    dry = resolution.solid_arclengths(extent, dft_extent, softness, core)
     solid = ElasticSolid(np.concatenate([-wet[::-1], dry[1:]]), len(wet) - 1, theta_Y,
                          gamma_SV, h_over_a, extent, resolution, dft_extent, deficit=True,
                          symmetric=True)
