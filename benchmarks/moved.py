@@ -5,7 +5,9 @@ runs of the default study, before and after a change of the discretisation): for
 case that converged in both, each result that carries an error estimate
 (:data:`ESTIMATED`: ``theta_L``, ``theta_S``, ``ridge_height`` and the angles at the
 corner), its change, both error estimates and the change over the first folder's
-estimate; and the cases whose status changed or that are in one folder only.  Writes
+estimate; and the cases whose status changed or that are in one folder only.  Cases are
+paired by their identity (the ``case`` attribute), leaving out a resolution key that only
+one folder's cases know: a new key changes the ids that hash the resolution.  Writes
 ``moved.csv`` and ``.md`` (one row per result, the largest change over its error first)
 and prints a summary.
 
@@ -14,6 +16,7 @@ Run from the repository root::
     python -m benchmarks.moved --compare /old/results/cases results/cases
 """
 
+import json
 import math
 from pathlib import Path
 
@@ -45,26 +48,62 @@ def compare_files(first, second):
             before, after = _scalar(a, name), _scalar(b, name)
             error = _scalar(a, f"{name}_error")
             change = after - before
-            rows.append(dict(case_id=Path(first).stem, result=name, before=before, after=after,
+            rows.append(dict(case_id=Path(second).stem, result=name, before=before, after=after,
                              change=change, error_before=error,
                              error_after=_scalar(b, f"{name}_error"),
                              change_over_error=abs(change) / error if error > 0 else math.inf))
         return (*statuses, rows)
 
 
+def identities(folder):
+    """``{stem: case identity}`` of the case files of a folder (their ``case`` attribute)."""
+    out = {}
+    for path in Path(folder).glob("*.nc"):
+        with xr.open_dataset(path) as case:
+            out[path.stem] = json.loads(case.attrs["case"])
+    return out
+
+
+def _resolution_keys(identities):
+    return {key for identity in identities.values()
+            if isinstance(identity.get("resolution"), dict) for key in identity["resolution"]}
+
+
+def pairs(first, second):
+    """``(pairs, dropped)``: the ``(stem in first, stem in second)`` of the same case, and
+    the resolution keys that only one folder's cases know (a key added by the change; a
+    case id that hashes its resolution changes with it), which the pairing leaves out."""
+    a, b = identities(first), identities(second)
+    dropped = _resolution_keys(a) ^ _resolution_keys(b)
+
+    def key(identity):
+        identity = dict(identity)
+        if isinstance(identity.get("resolution"), dict):
+            identity["resolution"] = {k: v for k, v in identity["resolution"].items()
+                                      if k not in dropped}
+        return json.dumps(identity, sort_keys=True)
+
+    by_key = {key(identity): stem for stem, identity in b.items()}
+    matched = [(stem, by_key[key(identity)]) for stem, identity in sorted(a.items())
+               if key(identity) in by_key]
+    return matched, sorted(dropped)
+
+
 def compare_folders(first, second):
-    """``(rows, status changes, case ids in one folder only)`` of two folders of case
-    files; rows sorted by the change over the error, largest first."""
-    a = {path.stem: path for path in Path(first).glob("*.nc")}
-    b = {path.stem: path for path in Path(second).glob("*.nc")}
+    """``(rows, status changes, cases in one folder only, dropped keys)`` of two folders of
+    case files, the cases paired by :func:`pairs`; rows sorted by the change over the
+    error, largest first."""
+    matched, dropped = pairs(first, second)
     rows, changed = [], []
-    for case_id in sorted(a.keys() & b.keys()):
-        before, after, case_rows = compare_files(a[case_id], b[case_id])
+    for stem_a, stem_b in matched:
+        before, after, case_rows = compare_files(Path(first) / f"{stem_a}.nc",
+                                                 Path(second) / f"{stem_b}.nc")
         rows += case_rows
         if before != after:
-            changed.append((case_id, before, after))
+            changed.append((stem_b, before, after))
     rows.sort(key=lambda row: -row["change_over_error"])
-    return rows, changed, sorted(a.keys() ^ b.keys())
+    count = len(list(Path(first).glob("*.nc"))) + len(list(Path(second).glob("*.nc")))
+    return rows, changed, count - 2 * len(matched), dropped
 
 
 def main(argv=None):
@@ -72,7 +111,7 @@ def main(argv=None):
     arguments.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), type=Path,
                            required=True, help="two folders of case files")
     args = arguments.parse_args(argv)
-    rows, changed, unmatched = compare_folders(*args.compare)
+    rows, changed, unmatched, dropped = compare_folders(*args.compare)
     write_table(args.output_dir, stem("moved", args.quick), (COLUMNS, rows))
     beyond = [row for row in rows if row["change_over_error"] > 1.0]
     cases = {row["case_id"] for row in rows}
@@ -84,7 +123,8 @@ def main(argv=None):
               f"{row['error_after']:.2g} after)")
     for case_id, before, after in changed:
         print(f"  {case_id}: status {before} -> {after}")
-    print(f"{len(unmatched)} case files in one folder only")
+    print(f"{unmatched} case files in one folder only; resolution keys of one folder only, "
+          f"left out of the pairing: {', '.join(dropped) or 'none'}")
 
 
 if __name__ == "__main__":

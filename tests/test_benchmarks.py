@@ -70,22 +70,34 @@ def two_folders(tmp_path, case):
 
 
 def test_moved_measures_a_change_in_error_bars(tmp_path, monkeypatch):
-    """``moved`` reads a change of theta_L of three error estimates as 3, and a case that
-    stopped converging as a status change."""
+    """``moved`` pairs the case files by identity, reads a change of theta_L of three error
+    estimates as 3 and a case that stopped converging as a status change, and counts a case
+    of one folder only."""
     monkeypatch.syspath_prepend(str(ROOT))
     moved = importlib.import_module("benchmarks.moved")
     first, second = two_folders(tmp_path, DFT_CASE)
     with xr.open_dataset(first / "case.nc") as case:
-        changed = case.load()
-    changed["theta_L"] = changed["theta_L"] + 3.0 * changed["theta_L_error"]
-    changed.to_netcdf(second / "case.nc")
-    changed.attrs["status"] = "stagnation"
-    changed.to_netcdf(second / "stopped.nc")
-    shutil.copy(first / "case.nc", first / "stopped.nc")
-    rows, statuses, unmatched = moved.compare_folders(first, second)
-    assert [row["result"] for row in rows] == ["theta_L"]
+        original = case.load()
+
+    def variant(theta_Y, folder, name, **changes):
+        copy = original.copy()
+        copy.attrs = {**original.attrs, "case": original.attrs["case"].replace(
+            '"theta_Y": 0.96', f'"theta_Y": {theta_Y}'), **changes}
+        copy.to_netcdf(folder / name)
+        return copy
+
+    moved_case = original.copy()
+    moved_case["theta_L"] = original["theta_L"] + 3.0 * original["theta_L_error"]
+    moved_case.to_netcdf(second / "renamed.nc")
+    (second / "case.nc").unlink()
+    variant(0.7, first, "stopped.nc")
+    variant(0.7, second, "stopped.nc", status="stagnation")
+    variant(0.5, second, "another.nc")
+    rows, statuses, unmatched, dropped = moved.compare_folders(first, second)
+    assert [(row["case_id"], row["result"]) for row in rows] == [("renamed", "theta_L")]
     assert rows[0]["change_over_error"] == pytest.approx(3.0, rel=1e-9)
-    assert statuses == [("stopped", "converged", "stagnation")] and unmatched == []
+    assert statuses == [("stopped", "converged", "stagnation")]
+    assert (unmatched, dropped) == (1, [])
 
 
 def test_every_benchmark_is_listed():
