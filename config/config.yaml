@@ -181,7 +181,6 @@ convergence:
     growth_ratio: [1.12, 1.06, 1.03, 1.015]
     extent: [250, 500, 1000, 2000, 4000]
     solid_growth_ratio: [1.48, 1.24, 1.12, 1.06]
-    solid_spacing_at_line: [0.008, 0.004, 0.002, 0.001]
     dft_extent: [1.5, 3, 6, 12]
     tolerance: [1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11]
 

@@ -259,9 +259,9 @@ def test_bad_resolution_names_the_key(resolution, schema_says, code_says):
 
 def test_a_uniform_solid_that_never_reaches_the_line_spacing_is_refused():
     """With solid_growth_ratio 1 the tip's spacing would never grow (docs/theory.md (M3a))."""
-    with pytest.raises(ParameterError, match=r"resolution\.solid_spacing_at_line = 0\.001 is "
+    with pytest.raises(ParameterError, match=r"resolution\.solid_spacing_at_line = 0\.002 is "
                        r"below spacing_at_line = 0\.05, which solid_growth_ratio = 1 never"):
-        resolution_from({"solid_growth_ratio": 1.0})
+        resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 2e-3})
     uniform = resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 0.05})
     nodes = uniform.solid_arclengths(2.0, 6.0, softness=1e3)
     assert [round(b - a, 12) for a, b in zip(nodes, nodes[1:])] == [0.05] * 40
@@ -295,7 +295,7 @@ def test_the_schema_knows_every_key_the_code_accepts():
 RESOLUTION_EDGES = [
     ("spacing_at_line", v) for v in (0.0, 1e-9, 1.0, 1.0 + 1e-9)] + [
     (k, v) for k in ("growth_ratio", "solid_growth_ratio") for v in (1 - 1e-9, 1.0, 4.0, 4 + 1e-9)] + [
-    ("solid_spacing_at_line", v) for v in (0.0, 1e-9, 0.5, 0.5 + 1e-9)] + [
+    ("solid_spacing_at_line", v) for v in (0.0, 1e-9, 1.0, 1e3)] + [
     ("dft_extent", v) for v in (1 - 1e-9, 1.0, 100.0, 100 + 1e-7)] + [
     ("core", v) for v in (-1e-9, 0.0, 10.0)] + [
     ("extent", v) for v in (10 - 1e-9, 10.0, 1e8, 1e8 * (1 + 1e-9))] + [
@@ -306,8 +306,7 @@ RESOLUTION_EDGES = [
 @pytest.mark.parametrize("key, value", RESOLUTION_EDGES)
 def test_schema_and_code_agree_on_the_resolution_ranges(key, value):
     """Either both accept a value or both refuse it, at each bound of each range."""
-    # a uniform solid (ratio 1) starts at the line's own spacing, which the code checks
-    spec = {key: value, **({"solid_spacing_at_line": 0.05} if key == "solid_growth_ratio" else {})}
+    spec = {key: value}
     config = _edit(("studies", "fig2", "resolution"), spec)
     try:
         schema_check(config)

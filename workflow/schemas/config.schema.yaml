@@ -94,8 +94,7 @@ $defs:
           solid_spacing_at_line:
             type: number
             exclusiveMinimum: 0
-            maximum: 0.5
-            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line)
+            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line); 1, the default, grades no tip, 2e-3 resolves it (docs/theory.md 7.2.1)
           dft_extent:
             type: number
             minimum: 1

@@ -40,7 +40,10 @@ HALF_SPACE_EXTENT = 10.0
 DFT_MAX_SPACING = 0.25
 #: The ridge's tip turns over about a/softness (docs/theory.md (M3c)); a tip at least this
 #: long (a) is resolved by ``spacing_at_line``, the solid's nodes at a shorter one are
-#: graded towards a spacing in proportion (M3a): with the default spacing, a tenth of the tip.
+#: graded towards a spacing in proportion (M3a): with the default spacing, a tenth of the tip,
+#: down to ``solid_spacing_at_line``.  Its default, 1 a, leaves every tip to
+#: ``spacing_at_line`` (the nodes of 0.6.0) until the residual's round-off floor is lifted
+#: (docs/theory.md section 7.2.1); ``solid_spacing_at_line: 2e-3`` resolves the tip.
 TIP_RESOLVED = 0.5
 
 
@@ -56,7 +59,7 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
-    solid_spacing_at_line: float = 2e-3  # elastic solid: smallest node spacing at the ridge's tip, a
+    solid_spacing_at_line: float = 1.0  # elastic solid: smallest node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {
@@ -68,13 +71,13 @@ class Resolution:
             "tolerance": 0.0 < self.tolerance < 1e-3,
             "dft_extent": 1.0 <= self.dft_extent <= 100.0,
             "max_iterations": isinstance(self.max_iterations, int) and self.max_iterations >= 1,
-            "solid_spacing_at_line": 0.0 < self.solid_spacing_at_line <= 1.0,
+            "solid_spacing_at_line": 0.0 < self.solid_spacing_at_line < math.inf,
         }
         allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 4]",
                    "solid_growth_ratio": "[1, 4]",
                    "core": "[0, extent)", "extent": "[10, 1e8]", "tolerance": "(0, 1e-3)",
                    "dft_extent": "[1, 100]", "max_iterations": "integer >= 1",
-                   "solid_spacing_at_line": "(0, 1]"}
+                   "solid_spacing_at_line": "(0, inf)"}
         for name, ok in checks.items():
             if not ok:
                 raise ParameterError(f"resolution.{name} = {getattr(self, name)!r} is outside "
@@ -255,7 +258,7 @@ def setting_for_error(target_error, kind, where="resolution"):
 CASE_RANGES = {"spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]"),
                "growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
                "solid_growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
-               "solid_spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]")}
+               "solid_spacing_at_line": (lambda value: 0.0 < value < math.inf, "(0, inf)")}
 
 
 def resolution_from(spec, where="resolution", kind="rigid"):
