@@ -70,9 +70,10 @@ def _resolution_keys(identities):
 
 
 def pairs(first, second):
-    """``(pairs, dropped)``: the ``(stem in first, stem in second)`` of the same case, and
-    the resolution keys that only one folder's cases know (a key added by the change; a
-    case id that hashes its resolution changes with it), which the pairing leaves out."""
+    """``(pairs, unpaired, dropped)``: the ``(stem in first, stem in second)`` of the same
+    case, the number of files left without a partner, and the resolution keys that only
+    one folder's cases know (a key added by the change; a case id that hashes its
+    resolution changes with it), which the pairing leaves out."""
     a, b = identities(first), identities(second)
     dropped = _resolution_keys(a) ^ _resolution_keys(b)
 
@@ -86,14 +87,14 @@ def pairs(first, second):
     by_key = {key(identity): stem for stem, identity in b.items()}
     matched = [(stem, by_key[key(identity)]) for stem, identity in sorted(a.items())
                if key(identity) in by_key]
-    return matched, sorted(dropped)
+    return matched, len(a) + len(b) - 2 * len(matched), sorted(dropped)
 
 
 def compare_folders(first, second):
     """``(rows, status changes, cases in one folder only, dropped keys)`` of two folders of
     case files, the cases paired by :func:`pairs`; rows sorted by the change over the
     error, largest first."""
-    matched, dropped = pairs(first, second)
+    matched, unpaired, dropped = pairs(first, second)
     rows, changed = [], []
     for stem_a, stem_b in matched:
         before, after, case_rows = compare_files(Path(first) / f"{stem_a}.nc",
@@ -102,8 +103,7 @@ def compare_folders(first, second):
         if before != after:
             changed.append((stem_b, before, after))
     rows.sort(key=lambda row: -row["change_over_error"])
-    count = len(list(Path(first).glob("*.nc"))) + len(list(Path(second).glob("*.nc")))
-    return rows, changed, count - 2 * len(matched), dropped
+    return rows, changed, unpaired, dropped
 
 
 def main(argv=None):
