@@ -137,7 +137,7 @@ def coupled_setup(resolution, solve_samples):
         problem, solution, wall, cpu, counts = coupled_solve(resolution)
         walls.append(wall)
         cpus.append(cpu)
-    z = problem.join(solution.angles, solution.u)
+    z = solution.z
     matrix = bordered(problem, z)
     out = {"interface_nodes": problem.n_angles, "solid_nodes": problem.n_solid,
            "unknowns": problem.n_angles + 2 * problem.n_solid, **counts,

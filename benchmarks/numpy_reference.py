@@ -301,10 +301,9 @@ def coupled_residual(problem, z):
     from wetsim.physics.elastic import DEPTH_RULE
 
     z = np.asarray(z, dtype=np.float64)
-    na, ns, c, x = problem.n_angles, problem.n_solid, problem.c, problem.x
+    ns, c, x = problem.n_solid, problem.c, problem.x
     elastic_solid = problem.solid
-    angles = z[:na]
-    u = z[na:].reshape(2, ns).T
+    angles, u = problem.split(z)       # the state's layout is the problem's
     P = np.column_stack([x + u[:, 0] if problem.horizontal_displacement else x, u[:, 1]])
 
     # interface nodes from the contact line P[c]; the liquid is bounded by the wet solid
@@ -379,7 +378,7 @@ def _coupled_states(resolution):
     solution = solve_with_continuation(normal, 10.0, z_start=start)
     if not solution.converged:
         raise RuntimeError(f"the normal-transmission state did not converge: {solution.stop}")
-    converged = normal.join(solution.angles, solution.u)
+    converged = solution.z
     rng = np.random.default_rng(2)
     perturbed = converged.copy()
     perturbed[:normal.n_angles] += rng.normal(scale=0.01, size=normal.n_angles)

@@ -377,7 +377,7 @@ def top_functions(profile, key, n):
 # -- kernel split at the converged state -------------------------------------
 def kernel_split_at(problem, solution):
     """The ``_integral_kernel`` calls of one residual at the converged state, split."""
-    z = problem.join(solution.angles, solution.u)
+    z = solution.z
     f = problem.fields(z)
     P, lv = f.P - f.origin, f.lv - f.origin  # the boundaries are in the line's frame
     liquid, solid = f.boundaries["liquid"], f.boundaries["solid"]

@@ -134,7 +134,7 @@ def test_dft_window_traction_equals_the_corner_budget(vectorial_soft_case):
     """(C2) as conservation: the vertical traction within |x| < X is the LV pull plus the
     far-field tensions along the faces at X, once F has reached its flat limits."""
     problem, solution = vectorial_soft_case
-    z = problem.join(solution.angles, solution.u)
+    z = solution.z
     traction = problem.traction_at(z)
     P = problem.surface(solution.u)
     wet, dry = corner.effective_tensions(1.2, 1.0, "vectorial")

@@ -25,8 +25,7 @@ def coupled(softness, transmission="normal", h_over_a=1000.0, resolution=COARSE,
 
 
 def net_traction(problem, solution):
-    return node_weights(problem.x) @ problem.traction_at(problem.join(solution.angles,
-                                                                       solution.u))
+    return node_weights(problem.x) @ problem.traction_at(solution.z)
 
 
 @pytest.mark.parametrize("transmission, horizontal_displacement",
@@ -128,7 +127,7 @@ def test_newton_from_another_resolution_finds_the_continuation_solution(transmis
     softness = 30.0
     fine, fine_solution = coupled(softness, transmission)
     coarse, by_continuation = coupled(softness, transmission, resolution=COARSE.refined(0.5))
-    z_fine = fine.join(fine_solution.angles, fine_solution.u)
+    z_fine = fine_solution.z
     near = solve_near(coarse, softness, fine, z_fine)
     assert near.converged and near.continuation_steps == 1
     assert by_continuation.continuation_steps > 3
@@ -144,3 +143,27 @@ def test_newton_from_a_far_state_falls_back_to_the_continuation():
     near = solve_near(problem, softness, problem, wrong)
     assert near.converged and near.continuation_steps > 1
     assert np.max(np.abs(near.angles - by_continuation.angles)) < 1e-9
+
+
+@pytest.mark.parametrize("transmission, horizontal_displacement",
+                         [("normal", False), ("vectorial", False), ("vectorial", True)])
+def test_the_line_height_costs_no_digits(transmission, horizontal_displacement):
+    """docs/theory.md section 7.2.2: the state holds the displacement relative to the
+    line's, and the DFT sees the surface in the line's frame, so that moving the whole
+    surface by 1e4 a changes the traction and the liquid's equations by nothing (the
+    potentials are translation invariant) and the elastic rows by exactly u / softness:
+    Newton's round-off floor does not rise with the ridge."""
+    problem = ElasticProblem.wedge(THETA_Y, 1.0, 0.5, 100.0, COARSE, transmission=transmission,
+                                   horizontal_displacement=horizontal_displacement)
+    rng = np.random.default_rng(3)
+    z = problem.rigid_start()
+    z[problem.n_angles:] += 0.05 * rng.standard_normal(2 * problem.n_solid)
+    moved = z.copy()
+    line = problem.n_angles + problem.c
+    moved[[line, line + problem.n_solid]] += 1e4
+    ni = len(problem.fields(z).r_L)
+    residual, residual_moved = problem.residual(z), problem.residual(moved)
+    assert np.array_equal(residual[:ni], residual_moved[:ni])
+    assert np.array_equal(problem.traction_at(z), problem.traction_at(moved))
+    assert np.max(np.abs(residual_moved[ni:] - residual[ni:] - 1e4 / problem.softness)) < 1e-11
+    assert np.allclose(problem.split(moved)[1] - problem.split(z)[1], 1e4, rtol=0, atol=1e-11)

@@ -223,7 +223,7 @@ def test_a_large_drop_has_the_wedges_angles_at_the_line_at_the_same_softness():
     drop_L, drop_S = angles_at(problem, solution, 1.0)[:2]
     wedge = ElasticProblem.wedge(THETA_Y, 1.0, 1.0, 1e4, PRESETS["fast"])
     wedge_solution = solve_with_continuation(wedge, 1.0)
-    f = wedge.fields(wedge.join(wedge_solution.angles, wedge_solution.u))
+    f = wedge.fields(wedge_solution.z)
     P = f.P
     lv = geometry.chord_angle(f.lv, None, 1.0)
     wet = geometry.chord_angle(P[wedge.c::-1], None, 1.0)

@@ -36,7 +36,7 @@ def solves():
                 solution = solve_near(problem, softness, other, z)
             assert solution.converged
             out[softness, spacing] = problem, solution
-            previous = problem, problem.join(solution.angles, solution.u)
+            previous = problem, solution.z
     return out
 
 

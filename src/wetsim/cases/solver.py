@@ -287,7 +287,7 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         return CaseResult(case, values, converged=False, residual=solution.residual,
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
-    near = (problem, problem.join(solution.angles, solution.u))
+    near = (problem, solution.z)
     coarse, coarser = _error_estimate_solves(
         lambda resolution, near, label: _elastic_solve(case, resolution, deadline, progress, label,
                                                  near),
@@ -322,7 +322,7 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
     corner = contact_angles(problem, solution, CORNER_DISTANCE, CORNER_DISTANCE / 2)
-    z = problem.join(solution.angles, solution.u)
+    z = solution.z
     state = problem.fields(z)              # kept from Newton's last residual at z
     P, lv = state.P, state.lv
     solid = problem.solid_shape(P)

@@ -61,6 +61,7 @@ class ElasticSolution:
 
     angles: np.ndarray          # the liquid's unknowns (a wedge's interface angles, rad)
     u: np.ndarray               # (N_s, 2) displacement of the solid nodes, a
+    z: np.ndarray               # the state itself (the problem's unknowns)
     residual: float
     iterations: int
     converged: bool
@@ -102,7 +103,7 @@ class ContinuationStep:
 def softness_derivative(problem, z):
     """``dR/dlambda`` at ``z``: only ``R_S = u / softness - G t`` depends on softness."""
     derivative = np.zeros_like(z)
-    derivative[problem.n_angles:] = -LN10 * z[problem.n_angles:] / problem.softness
+    derivative[problem.n_angles:] = -LN10 * problem.split(z)[1].T.ravel() / problem.softness
     return derivative
 
 
@@ -133,7 +134,7 @@ def corrector(problem, y0, anchor, direction, value, deadline=None):
         deadline=deadline)
     problem.softness = 10.0 ** y[-1]
     angles, u = problem.split(y[:-1])
-    solution = ElasticSolution(angles, u, norm, iterations, stop == "converged",
+    solution = ElasticSolution(angles, u, y[:-1].copy(), norm, iterations, stop == "converged",
                                time.perf_counter() - start, history, stop=stop)
     return solution, y
 

@@ -103,14 +103,24 @@ class Fields:
 
     angles: np.ndarray      # the liquid's unknowns (a wedge's: segment directions + far ray)
     u: np.ndarray           # (N_s, 2) displacement, a
-    P: np.ndarray           # (N_s, 2) solid surface nodes, a
-    lv: np.ndarray          # interface nodes, a
+    local: np.ndarray       # (N_s, 2) solid surface nodes in the line's frame, a
+    interface: np.ndarray   # the liquid's interface nodes in the line's frame, a
     boundaries: dict        # the domains the stress reads, by name (the liquid's coefficients)
     r_L: np.ndarray         # the liquid's equations (a wedge's: I_L + beta I_S - 8/3)
     sigma: np.ndarray       # surface stress at the solid nodes, gamma/a
     F: np.ndarray           # depth field (vectorial transmission), else None
-    origin: np.ndarray      # (2,) the frame of the boundaries: (0, height of the line)
+    origin: np.ndarray      # (2,) the frame of the boundaries: the line's surface node
     dp: float = 0.0         # Laplace pressure, gamma/a (a drop's; 0 for the wedge)
+
+    @property
+    def P(self):
+        """(N_s, 2) solid surface nodes, a."""
+        return self.local + self.origin
+
+    @property
+    def lv(self):
+        """The liquid's interface nodes, a."""
+        return self.interface + self.origin
 
     @property
     def liquid(self):
@@ -319,30 +329,29 @@ class WedgeLiquid:
                     "n_points": ns + nl})
         self.coefficients = {"liquid": solid.c_L, "solid": solid.c_S}
 
-    def equilibrium(self, angles, local, c, origin):
-        """``(lv, boundaries, r_L, dp)`` for the interface ``angles`` on the solid surface
-        ``local`` (in the line's frame, ``origin`` its offset): the interface nodes, the
-        domains, (D10) at the nodes, no Laplace pressure."""
+    def equilibrium(self, angles, local, c):
+        """``(interface, boundaries, r_L, dp)`` for the interface ``angles`` on the solid
+        surface ``local`` (in the line's frame, the line at node ``c``): the interface
+        nodes, the domains, (D10) at the nodes, no Laplace pressure."""
         lines = self.system.polylines(angles, origin=local[c],
                                       driven={"wet": (local[c::-1], LEFT),
                                               "dry": (local[c:], RIGHT)})
         boundaries = self.system.boundaries(lines)
-        lv = lines["lv"][0] + origin
-        r_L = self.system.equations_at({"lv": (lv - origin, None)}, boundaries)
-        return lv, boundaries, r_L, 0.0
+        r_L = self.system.equations_at(lines, boundaries)
+        return lines["lv"][0], boundaries, r_L, 0.0
 
     def rows(self, problem, f):
         """``(d/dx, d/dz, ray)``: the interface equations differentiated with respect to
         every point, and their ray columns
         (:meth:`wetsim.numerics.assembly.InterfaceSystem.point_rows`)."""
         coefficients, _ = self.system.equation_coefficients()
-        return self.system.point_rows(f.boundaries, f.lv - f.origin,
+        return self.system.point_rows(f.boundaries, f.interface,
                                       self.system.equation_points(), coefficients)
 
     def columns(self, problem, f, rows_x, rows_z, ray_interface, ray_sigma):
         """The columns of the interface's unknowns, from the rows differentiated with
         respect to the points (the contact line's share added to its point, in place)."""
-        ray = self.ray_column(problem, f.P - f.origin, f.liquid, ray_interface["lv"],
+        ray = self.ray_column(problem, f.local, f.liquid, ray_interface["lv"],
                               ray_sigma["lv"])
         return self.system.chain(rows_x, rows_z, f.angles, {"lv": ray})
 
@@ -415,12 +424,33 @@ class ElasticProblem:
                    WedgeLiquid(theta_Y, resolution, solid), transmission,
                    horizontal_displacement)
 
-    # -- geometry --------------------------------------------------------
+    # -- the state ---------------------------------------------------------
+    # z = (the liquid's unknowns, v_x, v_z): the displacement relative to the contact
+    # line's, v_j = u_j - u_c, and at the line node c its own, v_c = u_c
+    # (docs/theory.md section 7.2.2).
+    def relative(self, z):
+        """``(angles, u_c, w)``: the liquid's unknowns, the line's displacement (2,) and
+        every node's relative to it, ``w = u - u_c`` (N_s, 2; ``w_c = 0``)."""
+        v = z[self.n_angles:].reshape(2, self.n_solid).T
+        w = v.copy()
+        w[self.c] = 0.0
+        return z[:self.n_angles], v[self.c].copy(), w
+
     def split(self, z):
-        return z[:self.n_angles], z[self.n_angles:].reshape(2, self.n_solid).T
+        """``(angles, u)``: the liquid's unknowns and the displacement (N_s, 2)."""
+        angles, line, w = self.relative(z)
+        return angles, w + line
 
     def join(self, angles, u):
-        return np.concatenate([angles, u.T.ravel()])
+        """The state of the liquid's unknowns and the displacement ``u`` (N_s, 2)."""
+        return self.joined(angles, u[self.c], u - u[self.c])
+
+    def joined(self, angles, line, w):
+        """The state of the liquid's unknowns, the line's displacement and the relative
+        one (:meth:`relative`)."""
+        v = np.array(w, dtype=float)
+        v[self.c] = line
+        return np.concatenate([angles, v.T.ravel()])
 
     def surface(self, u):
         """Deformed surface nodes: heights ``u_z`` over the material ``x`` (the paper's
@@ -428,6 +458,16 @@ class ElasticProblem:
         if self.horizontal_displacement:
             return np.column_stack([self.x + u[:, 0], u[:, 1]])
         return np.column_stack([self.x, u[:, 1]])
+
+    def line_frame(self, line, w):
+        """``(local, origin)``: the surface nodes relative to the line's, from the relative
+        displacement ``w`` alone (their digits do not depend on how far the line has
+        moved), and the line's surface node, from its displacement ``line``."""
+        dx = self.x - self.x[self.c]
+        origin = np.array([self.x[self.c], line[1]])
+        if self.horizontal_displacement:
+            return np.column_stack([dx + w[:, 0], w[:, 1]]), origin + (line[0], 0.0)
+        return np.column_stack([dx, w[:, 1]]), origin
 
     def solid_shape(self, P):
         return SolidShape(P[self.c::-1], P[self.c:], LEFT, RIGHT)
@@ -469,41 +509,36 @@ class ElasticProblem:
         return vectorial_traction(self.x, F, surface_frames(P)[0])
 
     # -- residual and Jacobian -------------------------------------------
-    def frame(self, P):
-        """``(0, height of the contact line)``: the boundaries are built, and the potentials
-        evaluated, in the frame of the line (the potentials do not change under
-        translation), so that the coordinates near it keep their digits when the line has
-        risen by 1e3 a (:meth:`fields`)."""
-        return np.array([0.0, P[self.c, 1]])
-
     def fields(self, z):
         """The state ``z``: the surface, the liquid's nodes, domains and equations
         (:meth:`WedgeLiquid.equilibrium`), the stress ``sigma`` (with a drop's Laplace
         pressure on the wet face) and (vectorial) the depth field ``F``.
 
+        The boundaries are built, and the potentials evaluated, in the frame of the
+        line (:meth:`line_frame`; the potentials do not change under translation), so that
+        the coordinates near it keep their digits when the line has risen by 1e3 a.
         Kept for the last ``z``: Newton asks for the Jacobian at the state whose
         residual it has just evaluated, and both need these fields.
         """
         if self._fields is not None and np.array_equal(self._fields[0], z):
             return self._fields[1]
-        angles, u = self.split(z)
-        P = self.surface(u)
-        origin = self.frame(P)
-        local = P - origin
-        lv, boundaries, r_L, dp = self.liquid.equilibrium(angles, local, self.c, origin)
-        sigma = self.solid.stress(P - origin, boundaries, self.liquid.coefficients)
+        angles, line, w = self.relative(z)
+        local, origin = self.line_frame(line, w)
+        interface, boundaries, r_L, dp = self.liquid.equilibrium(angles, local, self.c)
+        sigma = self.solid.stress(local, boundaries, self.liquid.coefficients)
         if self.liquid.wet_pressure:
             sigma = sigma + dp * self.solid.wet
-        F = (self.depth_field(P - origin, boundaries["liquid"])
+        F = (self.depth_field(local, boundaries["liquid"])
              if self.transmission == "vectorial" else None)
-        fields = Fields(angles, u, P, lv, boundaries, r_L, sigma, F, origin, dp)
+        fields = Fields(angles, w + line, local, interface, boundaries, r_L, sigma, F, origin,
+                        dp)
         self._fields = (np.array(z, dtype=float), fields)
         return fields
 
     def traction_at(self, z):
         """:meth:`traction` of the state ``z``, from its :meth:`fields`."""
         f = self.fields(z)
-        return self.traction(f.P, f.sigma, f.F)
+        return self.traction(f.local, f.sigma, f.F)
 
     def residual(self, z):
         f = self.fields(z)
@@ -514,7 +549,7 @@ class ElasticProblem:
     def jacobian(self, z):
         """dR/dz: points (solid nodes, then the liquid's) first, then the chain rule."""
         f = self.fields(z)
-        P, liquid, sigma = f.P, f.liquid, f.sigma
+        P, liquid, sigma = f.local, f.liquid, f.sigma
         solid, system = self.solid, self.liquid.system
         ns, ni = self.n_solid, len(f.r_L)
         n_points = system.n_points
@@ -530,7 +565,7 @@ class ElasticProblem:
         dsig_x = np.zeros((ns, n_points))
         dsig_z = np.zeros((ns, n_points))
         dsig_x[field_points], dsig_z[field_points], ray_sigma = system.point_rows(
-            f.boundaries, P[field_points] - f.origin, field_points, self.liquid.coefficients)
+            f.boundaries, P[field_points], field_points, self.liquid.coefficients)
         solid.local_stress_derivatives(P, dsig_x, dsig_z)
         dn = solid.normal_derivatives(P)
         dt = np.zeros((2, ns, 2, n_points))       # component, node, coordinate, point
@@ -543,19 +578,24 @@ class ElasticProblem:
                 dt[comp, nodes, 1, nodes + offset] -= sigma[nodes] * dnz[comp][nodes]
         if self.transmission == "vectorial":
             self._vectorial_derivatives(P, f.F, dt)
-            self._depth_derivatives(P - f.origin, liquid, system.vertex_points("liquid")[0], dt)
+            self._depth_derivatives(P, liquid, system.vertex_points("liquid")[0], dt)
         dt = dt.reshape(2 * ns, 2, n_points)
         rows_x[ni:] = -solid.G @ dt[:, 0]
         rows_z[ni:] = -solid.G @ dt[:, 1]
 
-        # chain rule to the unknowns (the liquid hangs on the contact line, node c)
-        jac = np.zeros((ni + 2 * ns, self.n_angles + 2 * ns))
-        jac[:, :self.n_angles] = self.liquid.columns(self, f, rows_x, rows_z, ray_interface,
-                                                     ray_sigma)
+        # chain rule to the unknowns (the liquid hangs on the contact line, node c); the
+        # line's own displacement translates the whole picture, which moves nothing but
+        # u / softness (translation invariance: its geometric column is zero)
+        na, c = self.n_angles, self.c
+        jac = np.zeros((ni + 2 * ns, na + 2 * ns))
+        jac[:, :na] = self.liquid.columns(self, f, rows_x, rows_z, ray_interface, ray_sigma)
         if self.horizontal_displacement:
-            jac[:, self.n_angles:self.n_angles + ns] = rows_x[:, :ns]
-        jac[:, self.n_angles + ns:] = rows_z[:, :ns]
-        jac[ni:, self.n_angles:] += np.eye(2 * ns) / self.softness
+            jac[:, na:na + ns] = rows_x[:, :ns]
+        jac[:, na + ns:] = rows_z[:, :ns]
+        jac[:, [na + c, na + ns + c]] = 0.0
+        jac[ni:, na:] += np.eye(2 * ns) / self.softness
+        jac[ni:ni + ns, na + c] = 1.0 / self.softness
+        jac[ni + ns:, na + ns + c] = 1.0 / self.softness
         return jac
 
     def _vectorial_derivatives(self, P, F, dt):
@@ -640,9 +680,9 @@ class ElasticProblem:
         """The state of this problem nearest to the state ``z`` of ``other``, the same case
         at another resolution (a starting guess for Newton): the liquid's unknowns resampled
         (its ``sampled``), the displacement linearly at this one's solid nodes."""
-        angles, u = other.split(z)
-        u_here = np.column_stack([np.interp(self.x, other.x, u[:, k]) for k in range(2)])
-        return self.join(self.liquid.sampled(other.liquid, angles), u_here)
+        angles, line, w = other.relative(z)
+        w_here = np.column_stack([np.interp(self.x, other.x, w[:, k]) for k in range(2)])
+        return self.joined(self.liquid.sampled(other.liquid, angles), line, w_here)
 
     def rigid_start(self):
         """Initial state: the liquid in equilibrium on the undeformed solid, u = 0."""

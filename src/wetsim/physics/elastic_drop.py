@@ -60,22 +60,22 @@ class CapLiquid:
         # I_L = I_W - I_S in the stress (D13)
         self.coefficients = {"inside": solid.c_L, "solid": solid.c_S - solid.c_L}
 
-    def equilibrium(self, cap_z, local, c, origin):
-        """``(cap, boundaries, r, dp)``: the cap's nodes from the line of the surface
-        ``local`` (the line's frame, ``origin`` its offset), the domains, (P1)-(P3) and the
+    def equilibrium(self, cap_z, local, c):
+        """``(cap, boundaries, r, dp)``: the cap's nodes from the line (node ``c``) of the
+        surface ``local`` (both in the line's frame), the domains, (P1)-(P3) and the
         Laplace pressure."""
         angles, length, dp = self.drop.split(cap_z)
         cap = self.drop.cap.nodes(local[c], angles, length)
         lines = {"wet": (local[c::-1], None), "dry": (local[c:], np.array([1.0, 0.0])),
                  "cap": (cap, None)}
         boundaries = self.system.boundaries(lines)
-        return cap + origin, boundaries, self.drop.cap_rows(cap, dp, boundaries), dp
+        return cap, boundaries, self.drop.cap_rows(cap, dp, boundaries), dp
 
     def rows(self, problem, f):
         """(P1)-(P3) differentiated with respect to every point
         (:meth:`DropProblem.cap_point_rows`); no ray."""
         points = np.concatenate([[self.c], self.cap_points])
-        rows_x, rows_z = self.drop.cap_point_rows(self.system, f.boundaries, f.lv - f.origin,
+        rows_x, rows_z = self.drop.cap_point_rows(self.system, f.boundaries, f.interface,
                                                   points)
         return rows_x, rows_z, {}
 
@@ -83,11 +83,11 @@ class CapLiquid:
         """The columns of the cap's unknowns (:meth:`DropProblem.cap_columns`) and of its
         Laplace pressure ``dp R``: 1/R in (P1)-(P2); on the wet surface sigma += dp."""
         columns = np.zeros((len(rows_x), self.n_unknowns))
-        columns[:, :-1] = self.drop.cap_columns(f.angles, f.lv, rows_x, rows_z,
+        columns[:, :-1] = self.drop.cap_columns(f.angles, f.interface, rows_x, rows_z,
                                                 self.cap_points, self.c)
         columns[:self.n_unknowns - 1, -1] = 1.0 / self.half_width
         columns[self.n_unknowns:, -1] = problem.elastic_rows(
-            f.P, problem.solid.wet / self.half_width)
+            f.local, problem.solid.wet / self.half_width)
         return columns
 
     def rigid_start(self, problem):
@@ -120,7 +120,7 @@ def elastic_drop(theta_Y, gamma_SV, half_width, softness, h_over_a, resolution):
 def cap_solution(problem, solution):
     """The cap of an elastic drop's solution as a :class:`DropSolution` (for the
     measurements of :class:`DropProblem`)."""
-    z = problem.join(solution.angles, solution.u)
+    z = solution.z
     f = problem.fields(z)
     return DropSolution(solution.angles, f.lv, float(f.dp), solution.residual,
                         solution.iterations, solution.converged, solution.wall_time,
@@ -133,7 +133,7 @@ def angles_at(problem, solution, ell, start=0.0):
     (:func:`wetsim.numerics.geometry.contact_angles`, the cap's chord for the far ray)."""
     P = problem.surface(solution.u)
     c = problem.c
-    cap = problem.fields(problem.join(solution.angles, solution.u)).lv
+    cap = problem.fields(solution.z).lv
     lv = geometry.direction(geometry.chord_angle(cap, None, ell, start))
     return geometry.contact_angles(P[c::-1], None, P[c:], np.array([1.0, 0.0]), lv, ell,
                                    start)
@@ -143,6 +143,6 @@ def solid_force(problem, solution):
     """``(F_x, F_z)``, gamma: the load that the right half of the layer carries and the
     whole of it (the halves' F_x cancel): the nodal tractions integrated as the influence
     matrix reads them, piecewise linear (D15)."""
-    traction = problem.traction_at(problem.join(solution.angles, solution.u))
+    traction = problem.traction_at(solution.z)
     total = node_weights(problem.x) @ traction
     return float(total[0]), float(2.0 * total[1])
