@@ -242,7 +242,7 @@ def test_dft_outside_its_softness_range_is_refused():
     ({"spacing_at_line": -0.1}, r"-0\.1 is less than or equal to the minimum of 0",
      r"resolution\.spacing_at_line = -0\.1 is outside the allowed range \(0, 0\.5\]"),
     ({"solid_growth_ratio": 3.0}, r"3\.0 is greater than the maximum of 2",
-     r"resolution\.solid_growth_ratio = 3\.0 is outside the allowed range \[1, 2\] \(every "
+     r"resolution\.solid_growth_ratio = 3\.0 is outside the allowed range \(1, 2\] \(every "
      r"DFT case also solves at twice the spacing"),
     ({"extent": 5.0}, r"5\.0 is less than the minimum of 10",
      r"resolution\.extent = 5\.0 is outside the allowed range \[10, 1e8\]"),
@@ -257,14 +257,15 @@ def test_bad_resolution_names_the_key(resolution, schema_says, code_says):
         code_check(config)
 
 
-def test_a_uniform_solid_that_never_reaches_the_line_spacing_is_refused():
-    """With solid_growth_ratio 1 the tip's spacing would never grow (docs/theory.md (M3a))."""
-    with pytest.raises(ParameterError, match=r"resolution\.solid_spacing_at_line = 0\.002 is "
-                       r"below spacing_at_line = 0\.05, which solid_growth_ratio = 1 never"):
-        resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 2e-3})
-    uniform = resolution_from({"solid_growth_ratio": 1.0, "solid_spacing_at_line": 0.05})
-    nodes = uniform.solid_arclengths(2.0, 6.0, softness=1e3)
-    assert [round(b - a, 12) for a, b in zip(nodes, nodes[1:])] == [0.05] * 40
+def test_a_uniform_solid_is_refused():
+    """The solid's nodes grow from the tip's spacing (docs/theory.md (M3a)): a ratio of 1
+    would never reach spacing_at_line."""
+    with pytest.raises(ParameterError, match=r"resolution\.solid_growth_ratio = 1\.0 is outside "
+                       r"the allowed range \(1, 2\]"):
+        resolution_from({"solid_growth_ratio": 1.0})
+    ungraded = resolution_from({"solid_spacing_at_line": 1.0})
+    nodes = ungraded.solid_arclengths(2.0, 6.0, softness=1e3)
+    assert [round(b - a, 12) for a, b in zip(nodes, nodes[1:])][:20] == [0.05] * 20
 
 
 # -- the schema and the Python validation accept the same keys and ranges -------------

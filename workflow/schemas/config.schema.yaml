@@ -88,13 +88,13 @@ $defs:
             description: ratio of consecutive interface spacings beyond the core
           solid_growth_ratio:
             type: number
-            minimum: 1
+            exclusiveMinimum: 1
             maximum: 2
-            description: ratio of consecutive solid-node spacings beyond the core
+            description: ratio of consecutive solid-node spacings, from the ridge's tip and beyond the core (above 1, so that the nodes grow from the tip's spacing)
           solid_spacing_at_line:
             type: number
             exclusiveMinimum: 0
-            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line); 1, the default, grades no tip, 2e-3 resolves it (docs/theory.md 7.2.1)
+            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line); the default 2e-3 resolves the tip, 1 or more grades no tip, the nodes of wetsim 0.6.0 (docs/theory.md 7.2.1)
           dft_extent:
             type: number
             minimum: 1

@@ -41,9 +41,8 @@ DFT_MAX_SPACING = 0.25
 #: The ridge's tip turns over about a/softness (docs/theory.md (M3c)); a tip at least this
 #: long (a) is resolved by ``spacing_at_line``, the solid's nodes at a shorter one are
 #: graded towards a spacing in proportion (M3a): with the default spacing, a tenth of the tip,
-#: down to ``solid_spacing_at_line``.  Its default, 1 a, leaves every tip to
-#: ``spacing_at_line`` (the nodes of 0.6.0) until the residual's round-off floor is lifted
-#: (docs/theory.md section 7.2.1); ``solid_spacing_at_line: 2e-3`` resolves the tip.
+#: down to ``solid_spacing_at_line`` (docs/theory.md section 7.2.1); 1 a or more leaves every
+#: tip to ``spacing_at_line`` (the nodes of wetsim 0.6.0).
 TIP_RESOLVED = 0.5
 
 
@@ -59,13 +58,13 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
-    solid_spacing_at_line: float = 1.0  # elastic solid: smallest node spacing at the ridge's tip, a
+    solid_spacing_at_line: float = 2e-3  # elastic solid: smallest node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {
             "spacing_at_line": 0.0 < self.spacing_at_line <= 1.0,
             "growth_ratio": 1.0 <= self.growth_ratio <= 4.0,
-            "solid_growth_ratio": 1.0 <= self.solid_growth_ratio <= 4.0,
+            "solid_growth_ratio": 1.0 < self.solid_growth_ratio <= 4.0,   # grows from the tip
             "core": 0.0 <= self.core < self.extent,
             "extent": 10.0 <= self.extent <= 1e8,
             "tolerance": 0.0 < self.tolerance < 1e-3,
@@ -74,7 +73,7 @@ class Resolution:
             "solid_spacing_at_line": 0.0 < self.solid_spacing_at_line < math.inf,
         }
         allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 4]",
-                   "solid_growth_ratio": "[1, 4]",
+                   "solid_growth_ratio": "(1, 4]",
                    "core": "[0, extent)", "extent": "[10, 1e8]", "tolerance": "(0, 1e-3)",
                    "dft_extent": "[1, 100]", "max_iterations": "integer >= 1",
                    "solid_spacing_at_line": "(0, inf)"}
@@ -82,11 +81,6 @@ class Resolution:
             if not ok:
                 raise ParameterError(f"resolution.{name} = {getattr(self, name)!r} is outside "
                                      f"the allowed range {allowed[name]}")
-        if self.solid_growth_ratio == 1.0 and self.solid_spacing_at_line < self.spacing_at_line:
-            raise ParameterError(
-                f"resolution.solid_spacing_at_line = {self.solid_spacing_at_line!r} is below "
-                f"spacing_at_line = {self.spacing_at_line!r}, which solid_growth_ratio = 1 never "
-                f"grows to: give solid_spacing_at_line >= spacing_at_line, or a ratio above 1")
 
     def arclengths(self, growth_ratio=None, extent=None, capped_until=0.0, cap=math.inf):
         """Node arclengths ``s_0 = 0 < s_1 < ... <= extent`` from the contact line, in a
@@ -257,7 +251,7 @@ def setting_for_error(target_error, kind, where="resolution"):
 #: error-estimate resolution (twice the spacing, :meth:`Resolution.refined` by 0.5) is one.
 CASE_RANGES = {"spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]"),
                "growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
-               "solid_growth_ratio": (lambda value: 1.0 <= value <= 2.0, "[1, 2]"),
+               "solid_growth_ratio": (lambda value: 1.0 < value <= 2.0, "(1, 2]"),
                "solid_spacing_at_line": (lambda value: 0.0 < value < math.inf, "(0, inf)")}
 
 
