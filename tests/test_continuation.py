@@ -41,6 +41,9 @@ class FoldingProblem:
     def rigid_start(self):
         return np.array([1.0, 0.0, 0.0])
 
+    def overlap(self, z):
+        return None
+
     def residual(self, z):
         return np.array([z[0] - 1.0, z[1] / self.softness, z[2] / self.softness - load(z[2])])
 

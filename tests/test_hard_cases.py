@@ -16,11 +16,14 @@ import pytest
 
 from wetsim.cases import solver
 from wetsim.cases.case import case_from_mapping
+from wetsim.cases.resolution import PRESETS
 from wetsim.cases.solver import solve_case
 from wetsim.cases.status import STATUSES
 from wetsim.io import netcdf
 from wetsim.io.flags import status_names
+from wetsim.numerics.continuation import solve_with_continuation
 from wetsim.physics import wedge
+from wetsim.physics.elastic import ElasticProblem
 
 ANGLES = ("theta_L", "theta_S", "theta_SL", "theta_SV")
 
@@ -157,3 +160,56 @@ def test_a_dft_solve_runs_blas_on_one_thread(monkeypatch):
     result = solve_case(corner("dft", 0.96, 1.0, 3.0, 100, "normal"))
     assert result.status == "error" and "recorded" in result.reason
     assert seen and set(seen) == {solver.BLAS_THREADS} == {1}
+
+
+def test_a_solid_rising_through_the_liquid_ends_the_case_with_the_numbers(tmp_path):
+    """theta_Y = 0.1 on a layer of 10 a, vectorial transmission: the pull along the wet
+    surface raises it some h from the line through the thin liquid wedge, and the model
+    has no state beyond (docs/theory.md section 7.5). The case ends ``interfaces_cross``
+    where the interface first crosses the solid, with the numbers, and writes its file."""
+    case = corner("dft", 0.1, 1.0, 1e4, 10, "vectorial")
+    result = solve_case(case)
+    check_outcome(result)
+    assert result.status == "interfaces_cross"
+    assert "crosses the wet solid surface at x = " in result.reason
+    crossed_at = float(result.reason.split("at softness ")[1].split()[0])
+    assert result.values["softness_reached"] < crossed_at
+    path = tmp_path / "case.nc"
+    netcdf.write_case(result, path)
+    assert status_names(netcdf.open_case(path)).ravel()[0] == "interfaces_cross"
+    # the overlap seen by a second method, the wet surface's height interpolated under the
+    # interface nodes: none on the branch at softness 1, and at the state that ended it
+    for softness, crosses in ((1.0, False), (1.5, True)):
+        problem = ElasticProblem.wedge(0.1, 1.0, softness, 10.0, PRESETS["fast"],
+                                       transmission="vectorial")
+        solution = solve_with_continuation(problem, softness)
+        assert solution.stop == ("interfaces_cross" if crosses else "converged")
+        f = problem.fields(solution.z)
+        wet = f.P[:problem.c + 1]
+        under = np.interp(f.lv[1:, 0], wet[:, 0], wet[:, 1])
+        assert bool(np.any(f.lv[1:, 1] < under)) is crosses
+
+
+@pytest.mark.parametrize("resolution, status, said", [
+    # a tolerance below the round-off floor: the first state's residual stops halving
+    ({"preset": "fast", "tolerance": 1e-300}, "stagnation", "tolerance 1e-300"),
+    # the continuation's step budget spent before the target (MAX_STEPS, cut to 3 here)
+    ({"preset": "fast"}, "continuation_stalled", "in 3 steps"),
+])
+def test_the_continuation_s_stops_end_the_case_with_their_status_and_file(
+        resolution, status, said, monkeypatch, tmp_path):
+    from wetsim.numerics import continuation
+
+    monkeypatch.setattr(continuation, "MAX_STEPS", 3)
+    case = case_from_mapping({
+        "model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "resolution": resolution,
+        "substrate": {"kind": "elastic", "softness": 1000.0, "h_over_a": 100,
+                      "transmission": "normal"}})
+    result = solve_case(case)
+    check_outcome(result)
+    assert result.status == status and said in result.reason
+    assert result.values["softness_reached"] < 1000.0
+    path = tmp_path / "case.nc"
+    netcdf.write_case(result, path)
+    ds = netcdf.open_case(path)
+    assert status_names(ds).ravel()[0] == status and ds.attrs["reason"] == result.reason

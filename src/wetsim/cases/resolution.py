@@ -58,7 +58,7 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
-    solid_spacing_at_line: float = 2e-3  # elastic solid: smallest node spacing at the ridge's tip, a
+    solid_spacing_at_line: float = 2e-3  # elastic solid: least node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {

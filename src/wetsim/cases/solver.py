@@ -191,9 +191,10 @@ def _status(solution, coarse, resolution, what):
     for label, result in (("", solution), ("the error-estimate solve at twice the spacing: ",
                                            coarse)):
         if result is not None and result.stop != "converged":
-            reason = (f"{label}{result.stop}: {what(result)}, residual {result.residual:.3g} "
-                      f"(tolerance {resolution.tolerance:g}), {result.iterations} Newton "
-                      f"iterations")
+            detail = getattr(result, "detail", "")
+            reason = (f"{label}{result.stop}: {detail + '; ' if detail else ''}{what(result)}, "
+                      f"residual {result.residual:.3g} (tolerance {resolution.tolerance:g}), "
+                      f"{result.iterations} Newton iterations")
             return result.stop, reason
     return "converged", ""
 

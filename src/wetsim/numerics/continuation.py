@@ -71,6 +71,7 @@ class ElasticSolution:
     folds: int = 0                  # turning points of the branch passed on the way
     stop: str = "converged"         # why it stopped (wetsim.cases.status.STATUSES)
     softness_reached: float = 0.0   # last softness of the branch solved on the way
+    detail: str = ""                # what ended the branch, in words (interfaces_cross)
 
 
 @dataclass(frozen=True)
@@ -162,9 +163,11 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     ``continuation_steps``, ``folds`` and ``softness_reached``, flagged
     converged only when it solves the target softness (never raised).
     Otherwise ``stop`` says why: the first state's Newton stop,
-    ``time_limit`` (past ``deadline``, a ``time.perf_counter()`` value), or
+    ``time_limit`` (past ``deadline``, a ``time.perf_counter()`` value),
     ``continuation_stalled`` (the step fell below ``CONTINUATION_MIN_STEP``
-    or ``MAX_STEPS`` were taken).  ``progress``, if given, is called with a
+    or ``MAX_STEPS`` were taken), or ``interfaces_cross``: a state of the
+    branch has no meaning (``problem.overlap(z)``, said in ``detail``), and the
+    branch ends at the state before it.  ``progress``, if given, is called with a
     :class:`ContinuationStep` after every step.
     """
     start = time.perf_counter()
@@ -177,7 +180,7 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     solution, y = corrector(problem, anchor, anchor, natural, 0.0, deadline)
     branch = [y] if solution.converged else []   # the last two converged states (z, lambda)
     steps, folds, ds = 1, 0, CONTINUATION_STEP
-    stop = solution.stop
+    stop, detail = solution.stop, ""
 
     def report(y):
         if progress is not None:
@@ -217,6 +220,11 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
         if not solution.converged:
             ds *= 0.5
             continue
+        overlap = problem.overlap(new[:-1])
+        if overlap:
+            stop = "interfaces_cross"
+            detail = f"at softness {10.0 ** new[-1]:.4g} {overlap}"
+            break
         if len(branch) == 2 and (new[-1] - last[-1]) * (last[-1] - branch[0][-1]) < 0.0:
             folds += 1
         branch = [last, new]
@@ -226,6 +234,7 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     if solution.converged:
         problem.softness = target_softness
     solution.stop = "converged" if solution.converged else stop
+    solution.detail = detail
     solution.softness_reached = 10.0 ** branch[-1][-1] if branch else 0.0
     solution.wall_time = time.perf_counter() - start
     solution.continuation_steps = steps
@@ -240,7 +249,8 @@ def solve_near(problem, target_softness, other, z_other, deadline=None, progress
     One natural step at the target softness from the sampled state; if its
     Newton does not converge, :func:`solve_with_continuation` from the rigid
     state.  Returns the solution as :func:`solve_with_continuation` does (one
-    continuation step when the first Newton converged).
+    continuation step when the first Newton converged; ``interfaces_cross`` when
+    that state has no meaning).
     """
     start = time.perf_counter()
     problem.softness = target_softness
@@ -255,6 +265,10 @@ def solve_near(problem, target_softness, other, z_other, deadline=None, progress
     if not solution.converged:
         return solve_with_continuation(problem, target_softness, deadline=deadline,
                                        progress=progress)
+    overlap = problem.overlap(y[:-1])
+    if overlap:
+        solution.converged, solution.stop = False, "interfaces_cross"
+        solution.detail = f"at softness {target_softness:.4g} {overlap}"
     problem.softness = target_softness
     solution.softness_reached = target_softness
     solution.continuation_steps = 1

@@ -54,3 +54,22 @@ def contact_angles(wet, wet_direction, dry, dry_direction, lv_direction, ell, st
     theta_SL = (wet_angle - math.pi + math.pi) % TWO_PI - math.pi
     theta_SV = (-dry_angle + math.pi) % TWO_PI - math.pi
     return theta_L, theta_S, theta_SL, theta_SV
+
+
+def first_crossing(path, other):
+    """Where the polyline ``path`` first crosses ``other`` (both (N, 2), from a common
+    first node: their first segments may touch there): ``(segment of path, point)``, or
+    None.  Segments that only touch do not cross."""
+    p, r = path[:-1], np.diff(path, axis=0)
+    q, s = other[:-1], np.diff(other, axis=0)
+    d = q[None, :, :] - p[:, None, :]
+    r_cross_s = r[:, None, 0] * s[None, :, 1] - r[:, None, 1] * s[None, :, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):      # parallel segments: no crossing
+        t = (d[..., 0] * s[None, :, 1] - d[..., 1] * s[None, :, 0]) / r_cross_s
+        u = (d[..., 0] * r[:, None, 1] - d[..., 1] * r[:, None, 0]) / r_cross_s
+    crossed = (t > 0.0) & (t < 1.0) & (u > 0.0) & (u < 1.0)
+    crossed[0, 0] = False
+    if not crossed.any():
+        return None
+    i, j = np.argwhere(crossed)[0]
+    return int(i), p[i] + t[i, j] * r[i]

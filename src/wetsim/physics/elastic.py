@@ -675,6 +675,24 @@ class ElasticProblem:
         """Largest ``|du_x/dx|``, ``|du_z/dx|`` on the surface (:class:`ElasticSolid`)."""
         return self.solid.displacement_gradient(u)
 
+    def overlap(self, z):
+        """Where the state ``z`` has no meaning, in words, or None: the liquid's interface
+        crossing a face of the solid, so that the liquid and the solid would overlap
+        (docs/theory.md section 7.5); the solid rises through a thin liquid wedge on a thin
+        layer under the vectorial pull."""
+        f = self.fields(z)
+        for face, nodes in (("wet", f.local[self.c::-1]), ("dry", f.local[self.c:])):
+            crossing = geometry.first_crossing(f.interface, nodes)
+            if crossing is not None:
+                segment, point = crossing
+                along = np.sum(np.hypot(*np.diff(f.interface[:segment + 1], axis=0).T))
+                along += np.hypot(*(point - f.interface[segment]))
+                x, z_height = point + f.origin
+                return (f"the liquid-vapour interface crosses the {face} solid surface at "
+                        f"x = {x:.3g} a, z = {z_height:.3g} a, {along:.3g} a from the line "
+                        f"along the interface: the solid rises through the liquid")
+        return None
+
     # -- initial state ----------------------------------------------------
     def sampled(self, other, z):
         """The state of this problem nearest to the state ``z`` of ``other``, the same case
