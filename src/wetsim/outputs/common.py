@@ -189,13 +189,20 @@ def outcomes(datasets):
 
 
 def converged_sentence(cases, noun="case"):
-    """``N of M cases converged; failed: ...`` from ``(label, status)`` pairs."""
-    failed = [f"{label} ({status})" for label, status in cases if status != "converged"]
-    text = f"{len(cases) - len(failed)} of {count(len(cases), noun)} converged"
-    if failed:
-        text += "; failed: " + "; ".join(failed[:MAX_LISTED])
-        if len(failed) > MAX_LISTED:
-            text += f"; and {len(failed) - MAX_LISTED} more"
+    """``N of M cases converged; no state of the model: ...; failed: ...`` from
+    ``(label, status)`` pairs (``interfaces_cross`` is physics, not a failure of the
+    numerics: docs/theory.md section 7.5)."""
+    ended = {"no state of the model (the liquid's interface crosses the solid)":
+             [label for label, status in cases if status == "interfaces_cross"],
+             "failed": [f"{label} ({status})" for label, status in cases
+                        if status not in ("converged", "interfaces_cross")]}
+    converged = len(cases) - sum(len(labels) for labels in ended.values())
+    text = f"{converged} of {count(len(cases), noun)} converged"
+    for words, labels in ended.items():
+        if labels:
+            text += f"; {words}: " + "; ".join(labels[:MAX_LISTED])
+            if len(labels) > MAX_LISTED:
+                text += f"; and {len(labels) - MAX_LISTED} more"
     return text + "."
 
 
