@@ -167,3 +167,22 @@ def test_the_shipped_accuracy_table_is_what_the_code_computes(label, knob, value
     result = solve_case(rung.case)
     for name in ("theta_L", "theta_S"):
         assert result.values[name] == pytest.approx(float(row[name]), abs=1e-9), name
+
+
+def test_a_target_error_is_met_on_the_cases_that_bracket_the_softness():
+    """{target_error: e} holds a case to the representative cases of its kind up to the
+    first softness at or above its own (docs/theory.md section 7.4): the chosen setting's
+    errors, read from the table's rows of those cases alone, meet the smallest target that
+    can be met there."""
+    from wetsim.cases.resolution import KNOBS, measured_settings, setting_for_error
+
+    rows = [row for row in measured_rows() if row["kind"] == "vectorial"]
+    softnesses = sorted({float(row["softness"]) for row in rows})
+    for softness, bracket in ((softnesses[0] / 10, softnesses[:1]),
+                              (softnesses[0] * 2, softnesses[:2]), (math.inf, softnesses)):
+        target = min(w for kind, _, w, _ in measured_settings(softness) if kind == "vectorial")
+        chosen = setting_for_error(target, "vectorial", softness=softness)
+        errors = [max(float(row["error_theta_L"]), float(row["error_theta_S"])) for row in rows
+                  if float(row["softness"]) in bracket and all(
+                      f"{float(row[k]):.6g}" == f"{getattr(chosen, k):.6g}" for k in KNOBS)]
+        assert errors and max(errors) <= target, softness

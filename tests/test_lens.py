@@ -138,19 +138,21 @@ def lens_case(**substrate):
 
 def test_coupled_normal_solver_approaches_the_lens_as_softness_grows(lenses):
     """The lens is the normal-transmission solid with sigma_s = 0 (section 4.5): the coupled
-    solver's angles at a approach the lens's as the elastic stress at the scale a, about
-    1/softness of the capillary one, vanishes."""
+    solver's angles approach the lens's as the elastic stress at the scale a, about
+    1/softness of the capillary one, vanishes: the angles at a and the angle at the line
+    (on the first node's length, where the solid's tip, a/softness long, still bends)."""
     lens = solve_case(case_from_mapping(lens_case()))
     assert lens.converged
-    distance = []
+    at_a, at_line = [], []
     for softness in (1e3, 1e4):
         coupled = solve_case(case_from_mapping({
             **lens_case(), "substrate": {"kind": "elastic", "softness": softness,
                                          "transmission": "normal"}}))
         assert coupled.converged
-        distance.append(max(abs(coupled.values[k] - lens.values[k])
-                            for k in ("theta_L", "theta_S", "theta_micro")))
-    assert distance[1] < distance[0] / 4 and distance[1] < 5e-3, distance
+        at_a.append(max(abs(coupled.values[k] - lens.values[k]) for k in ("theta_L", "theta_S")))
+        at_line.append(abs(coupled.values["theta_micro"] - lens.values["theta_micro"]))
+    assert at_a[1] < at_a[0] / 4 and at_a[1] < 5e-3, at_a
+    assert at_line[1] < at_line[0] / 4 and at_line[1] < 2e-2, at_line
 
 
 def test_case_file_values_of_a_lens():

@@ -328,7 +328,8 @@ def case_from_mapping(mapping, where="case"):
                                       f"{where}.measure_distance"),
         closure_k=check_number("closure_k", mapping.get("closure_k", FLAMANT_K),
                                f"{where}.closure_k"),
-        resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution", kind),
+        resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution", kind,
+                                   substrate.softness if substrate.kind == "elastic" else 0.0),
         drop=drop_from_mapping(mapping.get("drop"), f"{where}.drop"),
     )
     if case.drop is not None:

@@ -210,10 +210,14 @@ def measured_rows():
         return tuple(csv.DictReader(line for line in handle if not line.startswith("#")))
 
 
-def measured_settings():
-    """Settings of the shipped accuracy-cost table: kind, knob values, worst error, mean seconds."""
+def measured_settings(softness=math.inf):
+    """Settings of the shipped accuracy-cost table: kind, knob values, worst error, mean seconds;
+    over the representative cases up to the first softness at or above ``softness`` (all of
+    them by default), which bracket a case of that softness."""
     settings = {}
     for row in measured_rows():
+        if float(row["softness"]) > bracketing_softness(row["kind"], softness):
+            continue
         key = (row["kind"], *(float(row[k]) for k in KNOBS))
         error = max(float(row[name]) for name in ("error_theta_L", "error_theta_S")
                     if row.get(name) not in (None, "", "nan"))
@@ -223,14 +227,24 @@ def measured_settings():
             for key, (worst, seconds) in settings.items()]
 
 
-def setting_for_error(target_error, kind, where="resolution"):
+def bracketing_softness(kind, softness):
+    """The least softness of the table's representative cases of ``kind`` at or above
+    ``softness`` (infinite above them all)."""
+    above = [float(row["softness"]) for row in measured_rows()
+             if row["kind"] == kind and float(row["softness"]) >= softness]
+    return min(above, default=math.inf)
+
+
+def setting_for_error(target_error, kind, where="resolution", softness=math.inf):
     """The cheapest measured :class:`Resolution` for case ``kind`` whose error meets the target.
 
-    Errors are the worst of theta_L and theta_S over the representative
-    cases of that kind in the shipped accuracy-cost table.
+    Errors are the worst of theta_L and theta_S over the representative cases of that
+    kind in the shipped accuracy-cost table, up to the first one at or above the case's
+    ``softness`` (all of them by default): a case at softness 0.1 is held to the cases at
+    10, one at 100 to those at 10 and 1000 (docs/theory.md section 7.4).
     """
     settings = [(values, worst, seconds) for row_kind, values, worst, seconds
-                in measured_settings() if row_kind == kind]
+                in measured_settings(softness) if row_kind == kind]
     if not settings:
         raise ParameterError(f"{where}.target_error: the accuracy-cost study measured no "
                              f"{kind} cases; give a preset or the resolution values")
@@ -255,10 +269,10 @@ CASE_RANGES = {"spacing_at_line": (lambda value: 0.0 < value <= 0.5, "(0, 0.5]")
                "solid_spacing_at_line": (lambda value: 0.0 < value < math.inf, "(0, inf)")}
 
 
-def resolution_from(spec, where="resolution", kind="rigid"):
+def resolution_from(spec, where="resolution", kind="rigid", softness=math.inf):
     """A :class:`Resolution` from a preset name, ``{target_error: e}`` or a mapping of values
-    (missing keys: default); ``kind`` (rigid, normal, vectorial) selects the measurements
-    that a target error is met on."""
+    (missing keys: default); ``kind`` (rigid, normal, vectorial) and ``softness`` select the
+    measurements that a target error is met on (:func:`setting_for_error`)."""
     if spec is None:
         return PRESETS["default"]
     if isinstance(spec, str):
@@ -272,7 +286,7 @@ def resolution_from(spec, where="resolution", kind="rigid"):
         target = spec["target_error"]
         if isinstance(target, bool) or not isinstance(target, (int, float)) or not target > 0:
             raise ParameterError(f"{where}.target_error = {target!r}: expected a number > 0 (rad)")
-        return setting_for_error(float(target), kind, where)
+        return setting_for_error(float(target), kind, where, softness)
     check_keys(spec, set(Resolution.__dataclass_fields__) | {"preset"}, where)
     base = resolution_from(spec.get("preset", "default"), f"{where}.preset")
     values = {**base.as_dict(), **{k: v for k, v in spec.items() if k != "preset"}}

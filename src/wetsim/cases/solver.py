@@ -330,7 +330,8 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
     f_x, f_z = node_weights(problem.x) @ problem.traction_at(z)
     values = {
         "theta_L": theta_L, "theta_S": theta_S, "theta_SL": theta_SL, "theta_SV": theta_SV,
-        "theta_micro": (solid.wet_angle() - solution.angles[0]) % (2 * math.pi),
+        "theta_micro": _micro_angle(solid.wet, solid.wet_direction, solution.angles[0],
+                                    case.resolution),
         "f_x": float(f_x), "f_z": float(f_z), "ridge_height": float(P[problem.c, 1]),
         "measure_distance": ell, **dict(zip(CORNER_ANGLES, corner)),
         "corner_distance": CORNER_DISTANCE,
@@ -357,6 +358,14 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
     return values, _interface_profiles(lv, solid.wet, solid.dry)
 
 
+def _micro_angle(wet, wet_direction, first_direction, resolution):
+    """The liquid's angle at the line: its first segment (of length ``spacing_at_line``)
+    against the wet solid's chord of the same length, which spans the graded nodes of the
+    ridge's tip (docs/theory.md (M3a)) as the liquid's first node does."""
+    wet_angle = geometry.chord_angle(wet, wet_direction, resolution.spacing_at_line)
+    return (wet_angle - first_direction) % (2 * math.pi)
+
+
 def _elastic_drop_values(case, problem, solution, coarse, coarser):
     """The values and interface profiles (drop-centred) of a drop on the layer: the angles
     at ``measure_distance``, the apparent angle, the Laplace pressure, the ridge and the
@@ -380,8 +389,7 @@ def _elastic_drop_values(case, problem, solution, coarse, coarser):
     values = {
         **dict(zip(("theta_L", "theta_S", "theta_SL", "theta_SV"),
                    elastic_drop.angles_at(problem, solution, ell))),
-        "theta_micro": (geometry.angle_of(P[problem.c - 1] - P[problem.c])
-                        - solution.angles[0]) % (2 * math.pi),
+        "theta_micro": _micro_angle(P[problem.c::-1], None, solution.angles[0], case.resolution),
         "theta_macro": theta_macro, "macro_radius": radius,
         "laplace_pressure": cap.laplace_pressure,
         "apex_height": float(cap.cap[-1, 1]), "ridge_height": float(P[problem.c, 1]),

@@ -91,7 +91,7 @@ METADATA = {
             "a drop: on the whole solid, zero in equilibrium)"),
     "f_x": ("1", "net horizontal capillary force on the solid / gamma (dft)"),
     "theta_micro": ("rad", "microscopic liquid angle at the contact line "
-                           "(first interface segment)"),
+                           "(first interface segment, against the solid's chord of its length)"),
     "theta_L_far": ("rad", "liquid lens: liquid angle between the far rays of the "
                     "liquid-vapour and the substrate-liquid interfaces"),
     "theta_S_far": ("rad", "liquid lens: substrate angle between the far rays of the "
