@@ -266,11 +266,11 @@ def solve_near(problem, target_softness, other, z_other, deadline=None, progress
         return solve_with_continuation(problem, target_softness, deadline=deadline,
                                        progress=progress)
     overlap = problem.overlap(y[:-1])
-    if overlap:
+    if overlap:                     # the one state found has no meaning: none reached
         solution.converged, solution.stop = False, "interfaces_cross"
         solution.detail = f"at softness {target_softness:.4g} {overlap}"
     problem.softness = target_softness
-    solution.softness_reached = target_softness
+    solution.softness_reached = 0.0 if overlap else target_softness
     solution.continuation_steps = 1
     solution.wall_time = time.perf_counter() - start
     return solution
