@@ -176,7 +176,9 @@ convergence:
     normal_s1e4: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10000, h_over_a: 1000, transmission: normal}}
     vectorial_s1e4: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10000, h_over_a: 1000, transmission: vectorial}}
   # Each ladder halves its step (spacing, ratio - 1, 1/extent, 1/dft_extent) or
-  # divides the tolerance by 100; the reference is extrapolated from its two finest rungs.
+  # divides the tolerance by 100 (the tip's floor by 10: it binds only where it lies
+  # above a tenth of the tip, a/softness); the reference is extrapolated from its two
+  # finest rungs.
   ladders:
     refinement: [0.5, 1, 2]
     spacing_at_line: [0.2, 0.1, 0.05, 0.025]
@@ -184,7 +186,7 @@ convergence:
     extent: [250, 500, 1000, 2000, 4000]
     solid_growth_ratio: [1.48, 1.24, 1.12, 1.06]
     dft_extent: [1.5, 3, 6, 12]
-    solid_spacing_at_line: [8.0e-3, 4.0e-3, 2.0e-3, 1.0e-3]
+    solid_spacing_at_line: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]
     tolerance: [1.0e-5, 1.0e-7, 1.0e-9, 1.0e-11]
 
 figures:

@@ -94,7 +94,7 @@ $defs:
           solid_spacing_at_line:
             type: number
             exclusiveMinimum: 0
-            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line); the default 2e-3 resolves the tip up to softness about 250 (a tenth of it up to softness 50), 1 or more grades no tip, the nodes of wetsim 0.6.0 (docs/theory.md 7.2.1)
+            description: elastic solid, smallest node spacing at the ridge's tip, a (the spacing there is spacing_at_line times the tip's length a/softness over 0.5 a, growing by solid_growth_ratio up to spacing_at_line); the default 1e-6 puts a tenth of the tip at the line up to softness 1e5, 1 or more grades no tip, the nodes of wetsim 0.6.0 (docs/theory.md 7.2.1)
           dft_extent:
             type: number
             minimum: 1

@@ -58,7 +58,7 @@ class Resolution:
     solid_growth_ratio: float = 1.12  # spacing ratio of the elastic solid's nodes beyond the core
     dft_extent: float = 6.0         # elastic solid: DFT stress within this distance of the line, a
     max_iterations: int = 60        # Newton iterations before giving up
-    solid_spacing_at_line: float = 2e-3  # elastic solid: least node spacing at the ridge's tip, a
+    solid_spacing_at_line: float = 1e-6  # elastic solid: least node spacing at the ridge's tip, a
 
     def __post_init__(self):
         checks = {
@@ -116,16 +116,30 @@ class Resolution:
             return HALF_SPACE_EXTENT * max(self.extent, load_width)
         return max(self.extent, SOLID_EXTENT_IN_H * h_over_a, 4.0 * load_width)
 
-    def solid_arclengths(self, extent, dft_extent, softness, core=None):
-        """Arclengths of the elastic solid's nodes from the line out to ``extent``: the
-        interface's rule (uniform out to ``core``, the interface's by default) with the
-        solid's growth ratio, the spacing at most ``DFT_MAX_SPACING`` within
-        ``dft_extent``, where the DFT stress is evaluated; graded at the ridge's tip
-        (:meth:`tip_arclengths`) for the ``softness`` gamma/(E a)."""
+    def solid_arclengths(self, extent, dft_extent, softness, core=None, along=None):
+        """Distances from the line of the elastic solid's nodes on one side, out to
+        ``extent``: the interface's rule (uniform out to ``core``, the interface's by
+        default) with the solid's growth ratio, the spacing at most ``DFT_MAX_SPACING``
+        within ``dft_extent``, where the DFT stress is evaluated; graded at the ridge's tip
+        (:meth:`tip_arclengths`) for the ``softness`` gamma/(E a).
+
+        ``along = (d, S)``: the material distances ``d`` (increasing from 0 to ``extent``)
+        of the points of a deformed surface and their arclengths ``S`` along it from the
+        line.  The rule is then measured along that surface, out to the arclength of
+        ``extent`` and capped out to that of ``dft_extent``, and the nodes are returned as
+        material distances (docs/theory.md (M3e)); without it, along the material
+        coordinate."""
         nodes = self if core is None else replace(self, core=core)
-        return self.tip_arclengths(nodes.arclengths(self.solid_growth_ratio, extent,
-                                                    capped_until=dft_extent,
-                                                    cap=DFT_MAX_SPACING), softness)
+        if along is None:
+            return self.tip_arclengths(nodes.arclengths(self.solid_growth_ratio, extent,
+                                                        capped_until=dft_extent,
+                                                        cap=DFT_MAX_SPACING), softness)
+        d, S = along
+        arclength = nodes.solid_arclengths(float(np.interp(extent, d, S)),
+                                           float(np.interp(dft_extent, d, S)), softness)
+        material = np.interp(arclength, S, d)
+        material[-1] = extent
+        return material
 
     def tip_spacing(self, softness):
         """The solid's spacing at the line, docs/theory.md (M3a): ``spacing_at_line`` times

@@ -43,6 +43,10 @@ from wetsim.physics.stress import surface_force
 #: error about 10x (accuracy-cost study).
 DFT_ORDER = 2.0
 MIN_ORDER = 0.5
+#: docs/theory.md (M3e): a coupled case's solid nodes are re-placed along its solved surface
+#: until no node moves by more than FOLLOWS of its spacing, at most MAX_REGRIDS times.
+FOLLOWS = 0.1
+MAX_REGRIDS = 3
 #: The continuations of a coupled case: the solve, and the error-estimate solves.
 SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
 #: BLAS threads of a solve.  Its LU factorisations are of a few hundred unknowns, where
@@ -64,7 +68,7 @@ CORNER_ANGLES = ("theta_L_at_corner", "theta_S_at_corner", "theta_SL_at_corner",
 #: Results of a case that are NaN unless it converged (diagnostics stay).
 DIAGNOSTIC_VALUES = {"measure_distance", "corner_distance", "n_nodes", "spacing_at_line",
                      "growth_ratio", "extent", "tolerance", "continuation_steps",
-                     "continuation_folds", "softness_reached",
+                     "continuation_folds", "softness_reached", "solid_regrids",
                      "closure_k"}
 
 
@@ -271,9 +275,14 @@ def solve_dft_elastic(case, deadline=None, progress=None):
     """
     start = time.perf_counter()
     problem, solution = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0])
+    continued, regrids = solution, 0      # the continuation's branch, kept for its counts
+    if solution.converged:
+        problem, solution, regrids = _following_the_surface(case, problem, solution, deadline,
+                                                            progress)
     describe = case.resolution.describe() + (
         f"; a drop, {problem.liquid.drop.n_unknowns - 1} cap nodes" if case.drop is not None else ""
-    ) + f"; {problem.n_solid} solid nodes"
+    ) + f"; {problem.n_solid} solid nodes" + (
+        f", placed along the solved surface ({regrids}x)" if regrids else "")
 
     def branch_reached(result):
         return (f"continuation reached softness {result.softness_reached:.4g} of "
@@ -289,16 +298,18 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                           iterations=solution.iterations, wall_time=time.perf_counter() - start,
                           resolution=describe, status=status, reason=reason)
     near = (problem, solution.z)
+    along = problem.surface_arclengths(solution.u) if regrids else None
     coarse, coarser = _error_estimate_solves(
         lambda resolution, near, label: _elastic_solve(case, resolution, deadline, progress, label,
-                                                 near),
+                                                       near, along),
         case.resolution, near)
     measure = _elastic_drop_values if case.drop is not None else _elastic_wedge_values
     values, profiles = measure(case, problem, solution, coarse, coarser)
     gradient = problem.displacement_gradient(solution.u)
     values.update(max_displacement_gradient=gradient,
-                  continuation_steps=solution.continuation_steps,
-                  continuation_folds=solution.folds, softness_reached=solution.softness_reached,
+                  continuation_steps=continued.continuation_steps,
+                  continuation_folds=continued.folds, softness_reached=solution.softness_reached,
+                  solid_regrids=regrids,
                   **_resolution_values(case.resolution, len(problem.fields(near[1]).lv)))
     traction = problem.traction_at(near[1])
     profiles.update(x_solid=("solid", problem.x + case.half_width if case.drop is not None
@@ -404,23 +415,56 @@ def _elastic_drop_values(case, problem, solution, coarse, coarser):
                                        P[problem.c:] + shift)
 
 
-def _elastic_solve(case, resolution, deadline, progress, label, near=None):
-    """``(problem, solution)`` of ``case`` at ``resolution``: by continuation from the rigid
-    state, or, given ``near = (problem, z)`` (its solution at another resolution), by
-    Newton from that state (:func:`wetsim.numerics.continuation.solve_near`)."""
+def _elastic_problem(case, resolution, along=None):
+    """The coupled problem of ``case`` at ``resolution``, its solid nodes placed along the
+    deformed surface ``along`` if given (docs/theory.md (M3e))."""
     if case.drop is not None:
-        problem = elastic_drop.elastic_drop(case.theta_Y, case.gamma_SV, case.half_width,
-                                            case.softness, case.h_over_a, resolution)
-    else:
-        problem = ElasticProblem.wedge(case.theta_Y, case.gamma_SV, case.softness,
-                                       case.h_over_a, resolution, transmission=case.transmission,
-                                 horizontal_displacement=case.substrate.horizontal_displacement)
+        return elastic_drop.elastic_drop(case.theta_Y, case.gamma_SV, case.half_width,
+                                         case.softness, case.h_over_a, resolution, along)
+    return ElasticProblem.wedge(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
+                                resolution, transmission=case.transmission,
+                                horizontal_displacement=case.substrate.horizontal_displacement,
+                                along=along)
+
+
+def _elastic_solve(case, resolution, deadline, progress, label, near=None, along=None):
+    """``(problem, solution)`` of ``case`` at ``resolution`` (its nodes along ``along``, if
+    given): by continuation from the rigid state, or, given ``near = (problem, z)`` (its
+    solution at another resolution), by Newton from that state
+    (:func:`wetsim.numerics.continuation.solve_near`)."""
+    problem = _elastic_problem(case, resolution, along)
     report = None if progress is None else (lambda step: progress(label, step))
     if near is not None:
         return problem, solve_near(problem, case.softness, *near, deadline=deadline,
                                    progress=report)
     return problem, solve_with_continuation(problem, case.softness, deadline=deadline,
                                             progress=report)
+
+
+def _same_nodes(x, other):
+    """Whether the nodes ``x`` are ``other``'s to within ``FOLLOWS`` of their spacings."""
+    if len(x) != len(other):
+        return False
+    gaps = np.diff(x)
+    spacing = np.minimum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
+    return bool(np.all(np.abs(x - other) <= FOLLOWS * spacing))
+
+
+def _following_the_surface(case, problem, solution, deadline, progress):
+    """``(problem, solution, regrids)``: the solid's nodes re-placed by the resolution's rule
+    along the deformed surface of the solution, and solved there by Newton from it, until
+    the nodes follow the surface they solve (no node moves by more than ``FOLLOWS`` of its
+    spacing), at most ``MAX_REGRIDS`` times (docs/theory.md (M3e))."""
+    for regrids in range(MAX_REGRIDS):
+        along = problem.surface_arclengths(solution.u)
+        if _same_nodes(_elastic_problem(case, case.resolution, along).x, problem.x):
+            return problem, solution, regrids
+        following = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0],
+                                   (problem, solution.z), along)
+        if not following[1].converged:
+            return (*following, regrids + 1)
+        problem, solution = following
+    return problem, solution, MAX_REGRIDS
 
 
 def _lens(case, resolution, deadline, near=None):

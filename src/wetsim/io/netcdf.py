@@ -151,6 +151,8 @@ METADATA = {
     "continuation_steps": ("1", "steps of the continuation in softness"),
     "continuation_folds": ("1", "turning points of the solution branch passed by the "
                            "continuation (> 0: several solutions at some softness on the way)"),
+    "solid_regrids": ("1", "times the solid's nodes were re-placed along the solved deformed "
+                      "surface before they followed it (docs/theory.md (M3e))"),
     "x_solid": ("1", "material (undeformed) position of the solid surface nodes / a"),
     "u_x": ("1", "horizontal displacement of the solid surface / a"),
     "u_z": ("1", "vertical displacement of the solid surface / a"),
@@ -173,7 +175,7 @@ METADATA = {
 }
 DIAGNOSTICS = ("converged", "status", "residual", "iterations", "wall_time")
 INTEGERS = ("converged", "status", "iterations", "n_nodes", "continuation_steps",
-            "continuation_folds")
+            "continuation_folds", "solid_regrids")
 
 
 def case_dataset(result):

@@ -410,16 +410,20 @@ class ElasticProblem:
 
     @classmethod
     def wedge(cls, theta_Y, gamma_SV, softness, h_over_a, resolution, transmission="normal",
-              horizontal_displacement=False):
+              horizontal_displacement=False, along=None):
         """The semi-infinite wedge: solid nodes graded from the line on both sides out to
         the resolution's solid extent (:meth:`wetsim.cases.resolution.Resolution.solid_extent`),
-        the free interface of :class:`WedgeLiquid`."""
+        the free interface of :class:`WedgeLiquid`.  ``along``: the nodes follow the rule
+        along this deformed surface (:meth:`surface_arclengths` of a solution, docs/theory.md
+        (M3e)) instead of the material coordinate."""
         dft_extent = resolution.dft_extent
         extent = resolution.solid_extent(h_over_a)
-        s = resolution.solid_arclengths(extent, dft_extent, softness)
+        wet, dry = (resolution.solid_arclengths(extent, dft_extent, softness,
+                                                along=along and along[face])
+                    for face in ("wet", "dry"))
         # the contact line is node c, at x = 0
-        solid = ElasticSolid(np.concatenate([-s[:0:-1], s]), len(s) - 1, theta_Y, gamma_SV,
-                             h_over_a, extent, resolution, dft_extent)
+        solid = ElasticSolid(np.concatenate([-wet[:0:-1], dry]), len(wet) - 1, theta_Y,
+                             gamma_SV, h_over_a, extent, resolution, dft_extent)
         return cls(theta_Y, gamma_SV, softness, resolution, solid,
                    WedgeLiquid(theta_Y, resolution, solid), transmission,
                    horizontal_displacement)
@@ -458,6 +462,19 @@ class ElasticProblem:
         if self.horizontal_displacement:
             return np.column_stack([self.x + u[:, 0], u[:, 1]])
         return np.column_stack([self.x, u[:, 1]])
+
+    def surface_arclengths(self, u):
+        """``{"wet": (d, S), "dry": (d, S)}``: on each face, the material distances ``d`` of
+        the nodes from the line and their arclengths ``S`` along the deformed surface of
+        the displacement ``u`` (the map along which the nodes of docs/theory.md (M3e) are
+        placed)."""
+        P = self.surface(u)
+        out = {}
+        for face, nodes in (("wet", slice(self.c, None, -1)), ("dry", slice(self.c, None))):
+            segments = np.hypot(*np.diff(P[nodes], axis=0).T)
+            out[face] = (np.abs(self.x[nodes] - self.x[self.c]),
+                         np.concatenate([[0.0], np.cumsum(segments)]))
+        return out
 
     def line_frame(self, line, w):
         """``(local, origin)``: the surface nodes relative to the line's, from the relative

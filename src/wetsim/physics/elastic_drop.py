@@ -99,17 +99,19 @@ class CapLiquid:
         return self.drop.sampled(other.drop, cap_z)
 
 
-def elastic_drop(theta_Y, gamma_SV, half_width, softness, h_over_a, resolution):
+def elastic_drop(theta_Y, gamma_SV, half_width, softness, h_over_a, resolution, along=None):
     """The :class:`~wetsim.physics.elastic.ElasticProblem` of a drop of half-width ``R``:
     solid nodes from the axis, graded from the line on both sides (at the line's spacing
     out to SOLID_CORE, the DFT within FORCE_WINDOW, the vertex deficit taken out), the
-    cap of :class:`DropProblem` as its liquid."""
+    cap of :class:`DropProblem` as its liquid.  ``along``: the nodes follow the rule along
+    this deformed surface (docs/theory.md (M3e), as for the wedge)."""
     drop = DropProblem(theta_Y, gamma_SV, half_width, resolution)
     extent = resolution.solid_extent(h_over_a, load_width=half_width)
     dft_extent = max(resolution.dft_extent, FORCE_WINDOW)
     core = max(resolution.core, SOLID_CORE)
-    wet = resolution.solid_arclengths(half_width, dft_extent, softness, core)
-    dry = resolution.solid_arclengths(extent, dft_extent, softness, core)
+    wet, dry = (resolution.solid_arclengths(end, dft_extent, softness, core,
+                                            along=along and along[face])
+                for face, end in (("wet", half_width), ("dry", extent)))
     solid = ElasticSolid(np.concatenate([-wet[::-1], dry[1:]]), len(wet) - 1, theta_Y,
                          gamma_SV, h_over_a, extent, resolution, dft_extent, deficit=True,
                          symmetric=True)
