@@ -44,7 +44,8 @@ from wetsim.physics.stress import surface_force
 DFT_ORDER = 2.0
 MIN_ORDER = 0.5
 #: docs/theory.md (M3e): a coupled case's solid nodes are re-placed along its solved surface
-#: until no node moves by more than FOLLOWS of its spacing, at most MAX_REGRIDS times.
+#: until its segments there are within a factor 1 + FOLLOWS of the rule's spacing, at most
+#: MAX_REGRIDS times.
 FOLLOWS = 0.1
 MAX_REGRIDS = 3
 #: The continuations of a coupled case: the solve, and the error-estimate solves.
@@ -427,12 +428,13 @@ def _elastic_problem(case, resolution, along=None):
                                 along=along)
 
 
-def _elastic_solve(case, resolution, deadline, progress, label, near=None, along=None):
+def _elastic_solve(case, resolution, deadline, progress, label, near=None, along=None,
+                   problem=None):
     """``(problem, solution)`` of ``case`` at ``resolution`` (its nodes along ``along``, if
-    given): by continuation from the rigid state, or, given ``near = (problem, z)`` (its
-    solution at another resolution), by Newton from that state
-    (:func:`wetsim.numerics.continuation.solve_near`)."""
-    problem = _elastic_problem(case, resolution, along)
+    given; ``problem``, if given, is that problem already built): by continuation from the
+    rigid state, or, given ``near = (problem, z)`` (its solution at another resolution), by
+    Newton from that state (:func:`wetsim.numerics.continuation.solve_near`)."""
+    problem = problem or _elastic_problem(case, resolution, along)
     report = None if progress is None else (lambda step: progress(label, step))
     if near is not None:
         return problem, solve_near(problem, case.softness, *near, deadline=deadline,
@@ -441,26 +443,31 @@ def _elastic_solve(case, resolution, deadline, progress, label, near=None, along
                                             progress=report)
 
 
-def _same_nodes(x, other):
-    """Whether the nodes ``x`` are ``other``'s to within ``FOLLOWS`` of their spacings."""
-    if len(x) != len(other):
-        return False
-    gaps = np.diff(x)
-    spacing = np.minimum(np.concatenate([gaps[:1], gaps]), np.concatenate([gaps, gaps[-1:]]))
-    return bool(np.all(np.abs(x - other) <= FOLLOWS * spacing))
+def _follows(x, placed, along):
+    """Whether the solid nodes ``x`` follow the rule along their solved surface ``along``
+    (:meth:`wetsim.physics.elastic.ElasticProblem.surface_arclengths`), whose nodes
+    are ``placed``: every segment's length along the surface is within a factor
+    ``1 + FOLLOWS`` of the rule's spacing there (docs/theory.md (M3e))."""
+    (d_wet, S_wet), (d_dry, S_dry) = along["wet"], along["dry"]
+    S = np.concatenate([-S_wet[:0:-1], S_dry])           # signed arclength of the nodes x
+    rule = np.interp(placed, x, S)
+    middle = 0.5 * (S[1:] + S[:-1])
+    spacing = np.diff(rule)[np.clip(np.searchsorted(rule, middle) - 1, 0, len(rule) - 2)]
+    return bool(np.all(np.abs(np.log(np.diff(S) / spacing)) <= math.log1p(FOLLOWS)))
 
 
 def _following_the_surface(case, problem, solution, deadline, progress):
-    """``(problem, solution, regrids)``: the solid's nodes re-placed by the resolution's rule
-    along the deformed surface of the solution, and solved there by Newton from it, until
-    the nodes follow the surface they solve (no node moves by more than ``FOLLOWS`` of its
-    spacing), at most ``MAX_REGRIDS`` times (docs/theory.md (M3e))."""
+    """``(problem, solution, regrids)``: while the solid's nodes do not follow the
+    resolution's rule along the deformed surface they solve (:func:`_follows`), they are
+    re-placed by the rule along it and solved there by Newton from the solution, at most
+    ``MAX_REGRIDS`` times (docs/theory.md (M3e))."""
     for regrids in range(MAX_REGRIDS):
         along = problem.surface_arclengths(solution.u)
-        if _same_nodes(_elastic_problem(case, case.resolution, along).x, problem.x):
+        placed = _elastic_problem(case, case.resolution, along)
+        if _follows(problem.x, placed.x, along):
             return problem, solution, regrids
         following = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0],
-                                   (problem, solution.z), along)
+                                   (problem, solution.z), problem=placed)
         if not following[1].converged:
             return (*following, regrids + 1)
         problem, solution = following
