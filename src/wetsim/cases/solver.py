@@ -448,8 +448,7 @@ def _follows(x, placed, along):
     (:meth:`wetsim.physics.elastic.ElasticProblem.surface_arclengths`), whose nodes
     are ``placed``: every segment's length along the surface is within a factor
     ``1 + FOLLOWS`` of the rule's spacing there (docs/theory.md (M3e))."""
-    (d_wet, S_wet), (d_dry, S_dry) = along["wet"], along["dry"]
-    S = np.concatenate([-S_wet[:0:-1], S_dry])           # signed arclength of the nodes x
+    S = np.concatenate([-along["wet"][1][:0:-1], along["dry"][1]])  # signed, at the nodes x
     rule = np.interp(placed, x, S)
     middle = 0.5 * (S[1:] + S[:-1])
     spacing = np.diff(rule)[np.clip(np.searchsorted(rule, middle) - 1, 0, len(rule) - 2)]
