@@ -69,13 +69,14 @@ def _resolution_keys(identities):
             if isinstance(identity.get("resolution"), dict) for key in identity["resolution"]}
 
 
-def pairs(first, second):
+def pairs(first, second, ignore=()):
     """``(pairs, unpaired, dropped)``: the ``(stem in first, stem in second)`` of the same
     case, the number of files left without a partner, and the resolution keys that only
     one folder's cases know (a key added by the change; a case id that hashes its
-    resolution changes with it), which the pairing leaves out."""
+    resolution changes with it) or that ``ignore`` names (a default that the change
+    moved), which the pairing leaves out."""
     a, b = identities(first), identities(second)
-    dropped = _resolution_keys(a) ^ _resolution_keys(b)
+    dropped = (_resolution_keys(a) ^ _resolution_keys(b)) | set(ignore)
 
     def key(identity):
         identity = dict(identity)
@@ -90,11 +91,11 @@ def pairs(first, second):
     return matched, len(a) + len(b) - 2 * len(matched), sorted(dropped)
 
 
-def compare_folders(first, second):
+def compare_folders(first, second, ignore=()):
     """``(rows, status changes, cases in one folder only, dropped keys)`` of two folders of
     case files, the cases paired by :func:`pairs`; rows sorted by the change over the
     error, largest first."""
-    matched, unpaired, dropped = pairs(first, second)
+    matched, unpaired, dropped = pairs(first, second, ignore)
     rows, changed = [], []
     for stem_a, stem_b in matched:
         before, after, case_rows = compare_files(Path(first) / f"{stem_a}.nc",
@@ -110,8 +111,10 @@ def main(argv=None):
     arguments = parser(__doc__)
     arguments.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), type=Path,
                            required=True, help="two folders of case files")
+    arguments.add_argument("--ignore", nargs="*", default=(), metavar="KEY",
+                           help="resolution keys whose values the pairing leaves out")
     args = arguments.parse_args(argv)
-    rows, changed, unmatched, dropped = compare_folders(*args.compare)
+    rows, changed, unmatched, dropped = compare_folders(*args.compare, args.ignore)
     write_table(args.output_dir, stem("moved", args.quick), (COLUMNS, rows))
     beyond = [row for row in rows if row["change_over_error"] > 1.0]
     cases = {row["case_id"] for row in rows}

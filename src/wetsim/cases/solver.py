@@ -265,7 +265,8 @@ def solve_dft_rigid(case, deadline=None):
 
 def solve_dft_elastic(case, deadline=None, progress=None):
     """Sharp-kink DFT coupled to the elastic layer (wetsim.physics.elastic), continuation in
-    softness; a drop's (wetsim.physics.elastic_drop) as well.
+    softness; a drop's (wetsim.physics.elastic_drop) as well.  At the target softness the
+    solid's nodes are then placed along the solved surface (:func:`_following_the_surface`).
 
     The error estimates compare with solves at 2 and 4 times the spacing
     (skipped when the first one failed), each by Newton from the solution
