@@ -12,10 +12,11 @@
 # Derived: softness gamma/(E a) = 4.3e4, h/a = 2e4 .. 1e5, gamma/E = 21 um, so
 # gamma/(E h) = 2.1 .. 0.43: a finite layer, and strains far above 1 at the line
 # (linear elasticity fails there; the plan says what is claimed).
-# Solved (default preset, 6-7 s a case, 2026-12-18): theta_L = 2.6805, theta_S = 0.7343 at
-# every h, within about 5e-4 rad (the ridge's tip, 2.3e-5 a long, is finer than the
-# solid's nodes; docs/findings.md), 0.20 and 0.32 rad from Neumann's 2.483 and 1.055: the
-# film is thinner than gamma/E. The linear model's ridge: 5.0, 9.6, 12.6 um high.
+# Solved (default preset, 13-15 s a case, 2026-12-18): theta_L = 2.6803 +- 4e-5 and
+# theta_S = 0.7344 +- 7e-5 at every h (a refinement ladder at h = 10 um puts the errors
+# at 4.7e-5 and 8.0e-5; docs/findings.md), 0.20 and 0.32 rad from Neumann's 2.483 and
+# 1.055: the film is thinner than gamma/E. The linear model's ridge: 5.0, 9.6, 12.5 um
+# high, with |du/dx| about 800 at the line: outside linear elasticity, as the plan says.
 description: glycerol on a soft silicone gel (Style et al. 2013)
 reference: R. W. Style et al., Phys. Rev. Lett. 110, 066103 (2013)
 liquid:
