@@ -113,8 +113,8 @@ def install(tracer, captured):
         captured.setdefault("solves", {})[token] = result
 
     tracer.wrap(solver, "_elastic_solve", "_elastic_solve",
-                label=lambda case, resolution, deadline, progress, label, near=None: label,
-                before=lambda case, resolution, deadline, progress, label, near=None: label,
+                label=lambda case, resolution, deadline, progress, label, *_, **__: label,
+                before=lambda case, resolution, deadline, progress, label, *_, **__: label,
                 after=keep)
     tracer.wrap(solver, "solve_with_continuation", "continuation")
     tracer.wrap(solver, "solve_near", "continuation")
