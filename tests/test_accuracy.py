@@ -14,10 +14,12 @@ import numpy as np
 import pytest
 import yaml
 
+from wetsim.cases import solver
 from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.cases.resolution import PRESETS, measured_rows
 from wetsim.cases.solver import solve_case
 from wetsim.outputs import accuracy_cost
+from wetsim.physics.elastic import contact_angles
 from wetsim.studies import accuracy
 from wetsim.studies.grid import expand_config
 
@@ -186,3 +188,46 @@ def test_a_target_error_is_met_on_the_cases_that_bracket_the_softness():
                   if float(row["softness"]) in bracket and all(
                       f"{float(row[k]):.6g}" == f"{getattr(chosen, k):.6g}" for k in KNOBS)]
         assert errors and max(errors) <= target, softness
+
+
+def _shipped_references(label, quantity):
+    """Each knob's extrapolated reference of ``quantity`` on the shipped table's ``label``,
+    and its value at the default preset."""
+    rows = [r for r in measured_rows() if r["label"] == label and r["status"] == "converged"]
+    default = next(float(r[quantity]) for r in rows
+                   if (r["knob"], r["value"]) == ("preset", "default"))
+    references = {}
+    for knob in dict.fromkeys(r["knob"] for r in rows if r["knob"] != "preset"):
+        ladder = [r for r in rows if r["knob"] == knob]
+        references[knob] = accuracy.extrapolate(
+            [accuracy.ladder_step(knob, float(r["value"])) for r in ladder],
+            [float(r[quantity]) for r in ladder])[0]
+    return references, default
+
+
+@pytest.mark.parametrize("theta_Y", [0.3, 0.96, 2.6])
+def test_the_case_reference_finds_young_on_a_flat_solid(theta_Y):
+    """(M6) on the shipped ladders of a flat rigid solid, where Young's law is exact: the
+    reference is within a tenth of the default preset's error of theta_Y.  (The sum of the
+    spacing knobs' own extrapolations is off by 15-25 % of it: their errors do not add.)"""
+    references, default = _shipped_references(f"flat_tY{theta_Y:g}", "theta_L")
+    reference = accuracy.case_reference(references, default)
+    assert abs(reference - theta_Y) < 0.1 * abs(default - theta_Y)
+
+
+def test_the_case_reference_is_the_refined_limit_at_the_vectorial_soft_end():
+    """Vectorial transmission at softness 10 (h/a 1000), where the spacing knobs interact
+    most: the shipped reference of theta_L and theta_S is within a tenth of the default
+    preset's error of a solve at four times the default's resolution (939 solid nodes, by
+    Newton from the default's solution)."""
+    label = "vectorial_s10"
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    case = case_from_mapping({"model": "dft", **config["convergence"]["cases"][label]})
+    coarse, start = solver._elastic_solve(case, case.resolution, None, None, "default")
+    problem, fine = solver._elastic_solve(case, case.resolution.refined(4), None, None,
+                                          "refined", near=(coarse, start.z))
+    assert fine.converged
+    for name, value in zip(("theta_L", "theta_S"), contact_angles(problem, fine, 1.0)):
+        references, default = _shipped_references(label, name)
+        reference = accuracy.case_reference(references, default)
+        assert abs(reference - value) < 0.1 * abs(default - value), name

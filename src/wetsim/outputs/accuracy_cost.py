@@ -6,11 +6,13 @@ Each representative case of the ``convergence`` section is solved on a ladder of
 of one resolution knob, the others at the ``default`` preset
 (:func:`wetsim.studies.grid.expand_convergence`); each knob's reference is the
 Richardson extrapolation of its ladder (:func:`wetsim.studies.accuracy.extrapolate`).
-The knobs' errors add up to first order, so the case's reference is the default
-solution corrected by every knob's extrapolation, ``f_default + sum_k (f_ref,k -
-f_default)``, over the independent knobs; ``refinement`` moves the three spacing knobs at
-once, and stands for them when none of them has a ladder of its own (else it is a check
-of them).  On a flat rigid solid the reference of theta_L is exact: Young's angle.  Each
+The case's reference is the extrapolation of ``refinement``, which moves the four spacing
+knobs at once, corrected by the other knobs' (``f_ref,refinement + sum_k (f_ref,k -
+f_default)`` over extent, dft_extent and tolerance, whose errors add to first order): the
+spacing knobs' errors do not add (the solid's spacing near the line is set by both its
+spacing and its grading ratio, docs/theory.md (M6)), and their own ladders say what each
+costs.  Without a refinement ladder the spacing knobs' extrapolations are summed instead.
+On a flat rigid solid the reference of theta_L is exact: Young's angle.  Each
 rung's ``error`` is its distance to that reference; its cost is the solve's wall time
 (``seconds``, error-estimate solves included), beside the whole job's wall time and peak
 memory recorded by Snakemake (``job_seconds``, ``max_rss_MB``: they add the seconds of
@@ -37,6 +39,7 @@ from wetsim.outputs.common import caption_text, converged_sentence, count, numbe
 from wetsim.studies.accuracy import (
     OTHER_KNOBS,
     SPACING_KNOBS,
+    case_reference,
     extrapolate,
     ladder_step,
     pareto_front,
@@ -86,11 +89,8 @@ def accuracy_table(rungs, cases, costs):
             steps = [ladder_step(knob, r["value"]) for r in ladder]
             knob_refs[knob] = {q: extrapolate(steps, [values[r["case_id"]][q] for r in ladder])[0]
                                for q in ESTIMATES}
-        independent = [k for k in (*SPACING_KNOBS, *OTHER_KNOBS) if k in knob_refs]
-        if "refinement" in knob_refs and not set(SPACING_KNOBS) & set(knob_refs):
-            independent.append("refinement")
-        reference = {q: values[default][q] + sum(
-            knob_refs[k][q] - values[default][q] for k in independent) for q in ESTIMATES}
+        reference = {q: case_reference({k: refs[q] for k, refs in knob_refs.items()},
+                                       values[default][q]) for q in ESTIMATES}
         first = cases[mine[0]["case_id"]]
         if _scalar(first, "softness") == 0 and _scalar(first, "substrate_angle") == math.pi:
             reference["theta_L"] = _scalar(first, "theta_Y")   # Young's law, exact when flat

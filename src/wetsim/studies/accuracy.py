@@ -9,9 +9,9 @@ three finest, or 2 on a two-rung ladder, :func:`extrapolate`):
 
     f_ref = f_n + (f_n - f_{n-1}) / (r^p - 1).
 
-The knobs' errors add up to first order over the independent knobs
-(:data:`SPACING_KNOBS`, :data:`OTHER_KNOBS`); ``refinement`` moves the four
-spacing knobs at once.  The rungs that no other beats in both time and error
+``refinement`` moves the four :data:`SPACING_KNOBS` at once, whose errors do not add;
+the errors of :data:`OTHER_KNOBS` add to it to first order (docs/theory.md (M6)).  The
+rungs that no other beats in both time and error
 are the Pareto front (:func:`pareto_front`).  The table of the rungs against
 their reference, the presets the ladders propose and the figure are the
 output ``wetsim.outputs.accuracy_cost``.
@@ -21,8 +21,8 @@ import math
 
 import numpy as np
 
-#: Knobs whose corrections add up to the case's reference; refinement moves the
-#: spacing knobs together.
+#: Knobs that set the node spacings; refinement moves them together, and their errors do
+#: not add (the solid's spacing near the line depends on two of them, docs/theory.md (M6)).
 SPACING_KNOBS = ("spacing_at_line", "growth_ratio", "solid_growth_ratio", "solid_spacing_at_line")
 OTHER_KNOBS = ("extent", "dft_extent", "tolerance")
 #: Bounds of the observed order of a ladder (noise at round-off gives any number).
@@ -50,6 +50,18 @@ def extrapolate(steps, values):
         p = math.log(abs(f[-3] - f[-2]) / abs(f[-2] - f[-1])) / math.log(ratio)
         p = min(max(p, ORDER_RANGE[0]), ORDER_RANGE[1])
     return f[-1] + (f[-1] - f[-2]) / (ratio ** p - 1.0), p
+
+
+def case_reference(knob_references, default):
+    """A case's reference value of one quantity, docs/theory.md (M6): the extrapolation of
+    ``refinement`` corrected by each of :data:`OTHER_KNOBS` (``f_ref,k - f_default``);
+    without a refinement ladder, the corrections of the :data:`SPACING_KNOBS` summed
+    instead.  ``knob_references``: knob -> its ladder's reference (:func:`extrapolate`);
+    ``default``: the value at the ``default`` preset."""
+    spacing = (["refinement"] if "refinement" in knob_references
+               else [k for k in SPACING_KNOBS if k in knob_references])
+    return default + sum(knob_references[k] - default
+                         for k in spacing + [k for k in OTHER_KNOBS if k in knob_references])
 
 
 def pareto_front(seconds, errors):
