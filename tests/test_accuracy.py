@@ -80,6 +80,9 @@ def test_extrapolation_recovers_a_closed_form_limit():
     # first order (a truncated far field): f = 2 + h
     reference, order = accuracy.extrapolate([1e-3, 5e-4, 2.5e-4], [2.001, 2.0005, 2.00025])
     assert order == pytest.approx(1.0, abs=1e-6) and reference == pytest.approx(2.0, abs=1e-12)
+    # changes of both signs: no asymptotic range to extrapolate from, the finest rung stands
+    reference, order = accuracy.extrapolate([4.0, 2.0, 1.0], [1.0, 1.001, 1.0004])
+    assert reference == 1.0004 and math.isnan(order)
 
 
 def test_ladder_steps_shrink_towards_the_exact_problem():

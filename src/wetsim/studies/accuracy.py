@@ -5,7 +5,8 @@ knob, the others at the ``default`` preset (:func:`wetsim.studies.grid.expand_co
 Along a ladder the knob's small parameter ``h`` (:func:`ladder_step`)
 shrinks by a constant ratio ``r``; the knob's reference is extrapolated
 from the two finest rungs (Richardson, with the order observed on the
-three finest, or 2 on a two-rung ladder, :func:`extrapolate`):
+three finest, or 2 on a two-rung ladder; the finest rung where the last two
+changes differ in sign, :func:`extrapolate`):
 
     f_ref = f_n + (f_n - f_{n-1}) / (r^p - 1).
 
@@ -40,13 +41,19 @@ def ladder_step(knob, value):
 
 
 def extrapolate(steps, values):
-    """Reference value of a ladder (steps shrinking by a constant ratio), and the order used."""
+    """Reference value of a ladder (steps shrinking by a constant ratio), and the order used.
+
+    A ladder whose last two changes differ in sign is not in its asymptotic range (the
+    knob's error is below what else moves the result, e.g. where the nodes are re-placed
+    along the surface): its finest rung is the reference, with no order (NaN)."""
     order = np.argsort(steps)[::-1]
     h = np.asarray(steps, float)[order]
     f = np.asarray(values, float)[order]
     ratio = h[-2] / h[-1]
     p = 2.0
     if len(f) >= 3 and f[-1] != f[-2] and f[-2] != f[-3]:
+        if (f[-1] - f[-2]) * (f[-2] - f[-3]) < 0.0:
+            return f[-1], math.nan
         p = math.log(abs(f[-3] - f[-2]) / abs(f[-2] - f[-1])) / math.log(ratio)
         p = min(max(p, ORDER_RANGE[0]), ORDER_RANGE[1])
     return f[-1] + (f[-1] - f[-2]) / (ratio ** p - 1.0), p
