@@ -14,9 +14,10 @@ ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
-def copy_pipeline(folder, config=None, profiles=False):
-    """The Snakefile and workflow/ in ``folder``, with ``config`` as config/config.yaml (the
-    repository's config/, scenes included, when None) and, if asked, profiles/."""
+def copy_pipeline(folder, config=None, profiles=True):
+    """The Snakefile, workflow/ and (unless ``profiles`` is false) profiles/ in ``folder``,
+    with ``config`` as config/config.yaml (the repository's config/, scenes included, when
+    None): what a user's run reads, the default profile included."""
     folder = Path(folder)
     shutil.copy(ROOT / "Snakefile", folder / "Snakefile")
     shutil.copytree(ROOT / "workflow", folder / "workflow")

@@ -1,7 +1,8 @@
 """The study on a real SLURM cluster (profiles/slurm) gives the case files of a local run.
 
-Runs a small study (analytic cases, two rigid DFT cases and one coupled DFT case
-at the ``fast`` resolution) through the Snakemake SLURM executor with
+Runs a small study (analytic cases, which the submitting Snakemake solves itself, two
+rigid DFT cases and one coupled DFT case at the ``fast`` resolution, which are SLURM
+jobs) through the Snakemake SLURM executor with
 ``--profile profiles/slurm``, and the same study locally (``--cores 2``), each in
 its own temporary folder, and checks that every case file holds the same values.
 Prints the wall time of both runs (``pytest -s`` shows it).
@@ -44,6 +45,7 @@ STUDY = {
                "fig2_dft_vs_eq3": {"studies": ["rigid"]}},
 }
 N_CASES = 6 + 4 + 1
+N_DFT_CASES = 2 + 1
 
 #: Case-file contents that record the run, not the result: not compared.
 RUN_SPECIFIC_VARIABLES = {
@@ -138,15 +140,18 @@ def test_the_jobs_ran_in_slurm_from_the_workdir_with_this_python(runs):
         assert installation in text, f"{path} ran another Snakemake than {installation}"
     every_log = "\n".join(logs.values())
     for case in (work / "results" / "cases").glob("*.nc"):
-        assert f"results/cases/{case.name}" in every_log, f"{case.name} not made in SLURM"
+        # a DFT case is a SLURM job; an analytic one (a local rule) is solved by the
+        # Snakemake that submits them
+        made_in_slurm = f"output: results/cases/{case.name}" in every_log
+        assert made_in_slurm == case.name.startswith("dft_"), case.name
 
 
-def test_small_cases_are_grouped_into_few_slurm_jobs(runs):
+def test_the_slurm_jobs_are_the_kernels_the_dft_cases_and_one_aggregate(runs):
     logs = slurm_logs(runs["slurm"])
     groups = [path for path in logs if path.parent.name.startswith("group_")]
     assert groups, "no group job"
-    # numba_cache alone, the cases in groups of up to 16, the datasets and tables in one
-    assert len(logs) < N_CASES
+    # numba_cache alone, each DFT case alone, the datasets and tables in one
+    assert len(logs) == 1 + N_DFT_CASES + 1
 
 
 def same(a, b):

@@ -257,7 +257,8 @@ def test_new_grid_value_reruns_only_what_depends_on_it(workdir):
     config["studies"]["fig2"]["substrate"]["theta_S"].append(1.8)
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     jobs = planned_jobs(workdir)
-    assert jobs.get("solve_case") == 2  # the new wedge angle, for each of the two models
+    # the new wedge angle, for each of the two models
+    assert jobs.get("solve_case") == 1 and jobs.get("solve_analytic_case") == 1
     assert jobs.get("study_dataset") == 1
     assert jobs.get("figure") == 1 and jobs.get("table") == 1  # fig2 and its table only
     assert "numba_cache" not in jobs
@@ -341,8 +342,8 @@ def test_an_output_is_one_module_plus_its_config_entry(tmp_path):
     (tmp_path / "work").mkdir()
     work = copy_pipeline(tmp_path / "work", config)
     env = {**os.environ, "PYTHONPATH": str(package)}
-    assert planned_jobs(work, env=env) == {"solve_case": 2, "study_dataset": 1, "figure": 1,
-                                           "table": 1}
+    assert planned_jobs(work, env=env) == {"solve_analytic_case": 2, "study_dataset": 1,
+                                           "figure": 1, "table": 1}
     proc = snakemake(work, env=env)
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert read_csv(work / "results" / "tables" / "case_count.csv") == [
@@ -363,11 +364,12 @@ def test_a_target_apart_from_the_default_run_is_built_on_request(tmp_path):
               "tables": {"fig2_dft_vs_eq3": {"studies": ["apart"]}},
               "targets": {"extra": {"studies": ["apart"], "default": False}}}
     work = copy_pipeline(tmp_path, config)
-    assert planned_jobs(work) == {"solve_case": 1, "study_dataset": 1}
+    assert planned_jobs(work) == {"solve_analytic_case": 1, "study_dataset": 1}
     proc = snakemake(work, "extra", "--dry-run", "--quiet", "rules")
     assert proc.returncode == 0, proc.stderr[-3000:]
     stats = proc.stdout.split("Job stats:")[1]
-    for rule, jobs in (("solve_case", 3), ("study_dataset", 2), ("figure", 1), ("table", 1)):
+    for rule, jobs in (("solve_analytic_case", 3), ("study_dataset", 2), ("figure", 1),
+                       ("table", 1)):
         assert re.search(rf"^{rule}\s+{jobs}$", stats, re.MULTILINE), stats
 
 

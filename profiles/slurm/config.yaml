@@ -25,14 +25,13 @@ printshellcmds: true
 slurm-status-command: squeue
 slurm-no-account: true    # (plugin 2.8.0 accepts it but does not read it: with no
                           # slurm_account it tries sacct, warns, submits without -A)
-# the jobs are short (analytic cases < 1 s, DFT 1-360 s): look at the queue often
+# the jobs are short (DFT cases 1-360 s): look at the queue often
 # (the plugin waits 10 s more each round in which no job ended, up to 180 s)
 slurm-init-seconds-before-status-checks: 10
 
-# Memory from measured job costs: a case's script peaks at 180-200 MB (analytic)
-# and 215-345 MB (DFT) (results/benchmarks/cases/*.tsv of the default study,
-# 2026-12-14); a whole SLURM job (two Snakemake processes, srun, the script)
-# peaked at 620-660 MB (analytic), 770 MB (DFT, fast), 700 MB (numba_cache,
+# Memory from measured job costs: a DFT case's script peaks at 215-345 MB
+# (results/benchmarks/cases/*.tsv of the default study, 2026-12-14); a whole SLURM
+# job (two Snakemake processes, srun, the script) peaked at 770 MB (DFT, fast), 700 MB (numba_cache,
 # datasets, tables) on the one-node test cluster (RSS summed over the job's
 # processes, 2026-12-15). solve_case keeps its own runtime (time_limit // 60 + 5
 # min) and threads (1); runtime elsewhere is minutes, 30 times what the jobs took.
@@ -72,20 +71,17 @@ set-resources:
     runtime: 10
     cpus_per_task: 1
 
-# Grouping: a SLURM job costs seconds of scheduling and Snakemake start-up, more
-# than an analytic case takes. The rule solve_case puts the analytic cases in the
-# group analytic_cases (a DFT case, 1 s to minutes, is a SLURM job of its own):
-# up to 16 of them (independent jobs, i.e. 16 of the group's "components") go into
-# one SLURM job, which asks for 16 x 2 min. The aggregation rules (datasets,
-# figures, tables) of the study go into one job at the end.
+# Grouping: a SLURM job costs seconds of scheduling and Snakemake start-up. The
+# analytic cases (a millisecond each) are no SLURM jobs: solve_analytic_case is a local
+# rule, run in this Snakemake's process (force-use-threads, from profiles/default). A
+# DFT case (1 s to minutes) is a SLURM job of its own. The aggregation rules
+# (datasets, figures, tables) of the study go into one job at the end.
 # The plugin runs the jobs of a group one after another (it starts the group's
 # Snakemake with --jobs 1, plugin issue #469), so a group job gets one CPU:
 # cpus_per_task=1 as a "local" resource limits each submitted job (not the whole
 # run; raise it for a grouped rule that needs more CPUs), and Snakemake stacks a
 # group's jobs in series to fit it, asking for the sum of their runtimes and the
-# largest mem_mb.
-# Measured on the one-node CI cluster (docs/cluster.md): 32 analytic cases took
-# 234-365 s ungrouped, 163-246 s in groups of 8, 124-331 s in groups of 16.
+# largest mem_mb (docs/cluster.md).
 resources:
   - cpus_per_task=1
 set-resource-scopes:
@@ -98,5 +94,4 @@ groups:
   scene_cases: aggregate
   accuracy_cost: aggregate
 group-components:
-  analytic_cases: 16
   aggregate: 1000

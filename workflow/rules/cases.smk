@@ -15,42 +15,54 @@ rule numba_cache:
 
 
 rule solve_case:
-    """Solve one case; a case that fails still writes its file (converged = 0, status)."""
+    """Solve one DFT case; a case that fails still writes its file (converged = 0, status)."""
     input:
         # the kernels are compiled first; ancient: a new warm-up reruns no case (a case
         # reruns when the code of its own solver changes, params.code).  A warm-up that
         # reruns hides, for that invocation, the cases' own changes (Snakemake 9 does not
         # check the jobs below a job that reruns): hence no params on numba_cache.
-        lambda wildcards: (
-            ancient(rules.numba_cache.output) if ALL_CASES[wildcards.case].model == "dft" else []
-        ),
+        ancient(rules.numba_cache.output),
     output:
         "results/cases/{case}.nc",
     log:
         "results/logs/cases/{case}.log",
     benchmark:
         job_benchmark("{case}")
-    # on a cluster the analytic cases (under a second each) share SLURM jobs (the
-    # profile's group-components says how many); groups apply to cluster runs only
-    group:
-        lambda wildcards: (
-            "analytic_cases" if ALL_CASES[wildcards.case].model == "analytic" else None
-        )
+    wildcard_constraints:
+        case=r"dft_[A-Za-z0-9_.+-]+",
     threads: 1
     resources:
         # the DFT solvers stop themselves at time_limit (s) and write the case; runtime
-        # (min) leaves a scheduler the margin to let them; an analytic case takes < 1 s
+        # (min) leaves a scheduler the margin to let them
         time_limit=lambda wildcards: TIME_LIMITS[wildcards.case],
-        runtime=lambda wildcards: (
-            ANALYTIC_RUNTIME
-            if ALL_CASES[wildcards.case].model == "analytic"
-            else TIME_LIMITS[wildcards.case] // 60 + 5
-        ),
+        runtime=lambda wildcards: TIME_LIMITS[wildcards.case] // 60 + 5,
     params:
         case=lambda wildcards: ALL_CASES[wildcards.case].identity(),
         code=lambda wildcards: solver_code(wildcards.case),
     script:
         "../scripts/solve_case.py"
+
+
+rule solve_analytic_case:
+    """Solve one case of the wedge model (a millisecond) in Snakemake's own process: a
+    local rule whose run block the profiles' force-use-threads keeps in that process, so
+    that it costs no Python start-up and no imports (benchmarks/job_overhead.py); on a
+    cluster it runs where Snakemake does."""
+    output:
+        "results/cases/{case}.nc",
+    log:
+        "results/logs/cases/{case}.log",
+    benchmark:
+        job_benchmark("{case}")
+    wildcard_constraints:
+        case=r"analytic_[A-Za-z0-9_.+-]+",
+    localrule: True
+    threads: 1
+    params:
+        case=lambda wildcards: ALL_CASES[wildcards.case].identity(),
+        code=lambda wildcards: solver_code(wildcards.case),
+    run:
+        solve_in_process(params.case, output[0], log[0])
 
 
 rule accuracy_cost:

@@ -1,14 +1,17 @@
 # Config loading and validation, the case grid, and helpers shared by the rules.
 # With --config scene=PATH only that scene runs (its studies, figures and table under
 # results/scenes/NAME/); otherwise the studies of config/config.yaml.
+import threading
+
 import yaml
 
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 import wetsim.outputs
-from wetsim.cases.solver import solver_name
+from wetsim.cases.solver import solve_case, solver_name
+from wetsim.io.netcdf import write_case
 from wetsim.io.provenance import code_hash, source_hash
-from wetsim.cases.case import ParameterError
+from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.studies.scenes import load_scene
 from wetsim.studies.grid import (
     default_studies,
@@ -65,9 +68,17 @@ for _kind, _entries in (("figure", FIGURES), ("table", TABLES)):
                 )
 
 
-# Minutes a scheduler gives an analytic case (it takes well under a second; the job's
-# Snakemake starts in a few seconds).
-ANALYTIC_RUNTIME = 2
+# An analytic case is solved in this process (rule solve_analytic_case), one at a time:
+# the netCDF library (HDF5) is not thread-safe.
+_IN_PROCESS = threading.Lock()
+
+
+def solve_in_process(identity, path, log):
+    with _IN_PROCESS:
+        result = solve_case(case_from_mapping(identity))
+        write_case(result, path)
+    with open(log, "w") as handle:
+        print(result.summary(), file=handle)
 
 
 # A case depends on the source of its solver (wetsim.io.provenance.code_hash): a change of

@@ -14,5 +14,4 @@ case = case_from_mapping(snakemake.params.case)  # noqa: F821
 result = solver.solve_case(case, time_limit=snakemake.resources.time_limit,  # noqa: F821
                            progress=StepPrinter(sys.stderr))
 netcdf.write_case(result, snakemake.output[0])  # noqa: F821
-print(f"{case.case_id()}: status={result.status} residual={result.residual:.3g} "
-      f"iterations={result.iterations} wall_time={result.wall_time:.3g} s {result.reason}")
+print(result.summary())

@@ -97,6 +97,11 @@ class CaseResult:
                            for name, value in self.values.items()}
             self.profiles = {}
 
+    def summary(self):
+        """One line for a job's log: the case, how it ended, and why."""
+        return (f"{self.case.case_id()}: status={self.status} residual={self.residual:.3g} "
+                f"iterations={self.iterations} wall_time={self.wall_time:.3g} s {self.reason}")
+
 
 def solve_analytic(case):
     """Analytic wedge model: eq. 3 on a rigid wedge, eqs. 3-8 closed by eq. 4 on an elastic

@@ -54,21 +54,29 @@ def imported_modules(name, package=PACKAGE):
     seen, todo = set(), [name]
     while todo:
         module = todo.pop()
-        if module in seen:
-            continue
-        seen.add(module)
-        tree = ast.parse(module_path(module, package).read_text())
-        for node in ast.walk(tree):
-            if isinstance(node, ast.ImportFrom) and node.module and (
-                    node.module == "wetsim" or node.module.startswith("wetsim.")):
-                submodules = [f"{node.module}.{alias.name}" for alias in node.names]
-                found = [sub for sub in submodules
-                         if module_path(sub, package).exists()]
-                todo.extend(found or [node.module])
-            elif isinstance(node, ast.Import):
-                todo.extend(alias.name for alias in node.names
-                            if alias.name.startswith("wetsim."))
+        if module not in seen:
+            seen.add(module)
+            path = module_path(module, package)
+            stat = path.stat()
+            todo.extend(_direct_imports(str(path), stat.st_mtime_ns, stat.st_size,
+                                        str(package)))
     return seen
+
+
+@functools.cache
+def _direct_imports(path, mtime_ns, size, package):
+    """The wetsim modules the source file ``path`` imports (parsed once per version of the
+    file: the pipeline asks for every solver and output, which import the same modules)."""
+    found = []
+    for node in ast.walk(ast.parse(Path(path).read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and (
+                node.module == "wetsim" or node.module.startswith("wetsim.")):
+            submodules = [f"{node.module}.{alias.name}" for alias in node.names]
+            found.extend([sub for sub in submodules
+                          if module_path(sub, Path(package)).exists()] or [node.module])
+        elif isinstance(node, ast.Import):
+            found.extend(alias.name for alias in node.names if alias.name.startswith("wetsim."))
+    return tuple(found)
 
 
 def solver_modules(solver, package=PACKAGE):

@@ -32,7 +32,6 @@ angle of the far liquid-vapour ray (from +x, counter-clockwise).
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from wetsim.physics import wedge
 
@@ -85,6 +84,8 @@ def vertical_balance_root(theta_L_of_solid_angle, gamma_wet, gamma_dry, ratio):
                             gamma_wet, gamma_dry)[1]
 
     upper = math.atan(math.tan(MAX_TILT) / max(1.0, ratio))
+    from scipy.optimize import brentq  # here: the DFT's jobs need no root finder
+
     theta_SL = brentq(vertical, 0.0, upper, xtol=1e-15, rtol=4 * np.finfo(float).eps)
     theta_SV = dry_tilt(theta_SL, ratio)
     theta_S = math.pi - theta_SL - theta_SV
@@ -119,6 +120,8 @@ def normal_soft_limit(theta_Y, gamma_SV):
     theta_L, theta_S = wedge.neumann_angles(theta_Y, gamma_SV)
     ratio = tilt_ratio(*effective_tensions(theta_Y, gamma_SV, "normal"))
     opening = math.pi - theta_S          # theta_SL + theta_SV
+    from scipy.optimize import brentq  # here: the DFT's jobs need no root finder
+
     theta_SL = brentq(lambda t: math.tan(opening - t) - ratio * math.tan(t), 0.0, opening,
                       xtol=1e-15)
     return theta_L, theta_S, theta_SL, opening - theta_SL

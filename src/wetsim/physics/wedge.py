@@ -23,7 +23,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 TRANSMISSIONS = ("normal", "vectorial")
 
@@ -202,6 +201,8 @@ def _solve_one(theta_Y, gamma_SV, softness, transmission, k):
                 # finite-softness roots tend to a cusp, theta_S -> 0.
                 tilt, iterations, residual = right, 0, 0.0
         if tilt is None:
+            from scipy.optimize import brentq  # here: the DFT's jobs need no root finder
+
             tilt, info = brentq(_closure, left, right, args=args, xtol=CLOSURE_XTOL,
                                 rtol=CLOSURE_RTOL, full_output=True)
             iterations = info.iterations
