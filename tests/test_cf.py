@@ -51,7 +51,7 @@ def files(tmp_path_factory):
                                 "substrate": {**KINDS["dft_normal"]["substrate"],
                                               "softness": 3.0}})
     paths["failed"] = folder / "failed.nc"
-    netcdf.write_case(solve_case(failed, time_limit=0.05), paths["failed"])
+    netcdf.write_case(solve_case(failed, time_limit=0.0), paths["failed"])  # out of time
     paths["dataset"] = folder / "dataset.nc"
     netcdf.write_study([paths["dft_normal"], paths["failed"]], "mixed", paths["dataset"])
     return paths

@@ -103,7 +103,7 @@ def test_dft_very_soft_half_space_with_normal_transmission_reaches_neumann():
 
 def test_time_limit_ends_the_case_with_its_status_and_file(tmp_path):
     case = corner("dft", 0.96, 1.0, 3.0, 100, "normal")
-    result = solve_case(case, time_limit=0.05)
+    result = solve_case(case, time_limit=0.0)  # past at the first check, on any machine
     check_outcome(result)
     assert result.status == "time_limit" and "softness" in result.reason
     path = tmp_path / f"{case.case_id()}.nc"

@@ -34,13 +34,13 @@ TINY = {
                      "resolution": "fast",
                      "substrate": {"kind": "elastic", "softness": [0.1, 3.0], "h_over_a": [100],
                                    "transmission": ["normal"]}},
-        # a case that runs out of time beside one that cannot: the coupled solve with its
-        # two error-estimate solves needs about 10 s (vectorial, softness 1000, default
-        # preset; 7 s for the first), 10 times its limit.  A normal case at softness 30
-        # on the fast preset needed several seconds in wetsim 0.3 but about 1 s since 0.5.
+        # a case that runs out of time beside one that cannot: the coupled solve at the
+        # accurate preset, vectorial, softness 1e4, takes minutes (264 s on the development
+        # host, accuracy_cost.csv), some hundred times its limit, so that no machine
+        # finishes it in time; the solver stops at the first check after 1 s
         "hard": {"models": ["analytic", "dft"], "theta_Y": [0.96], "gamma_SV": [1.0],
-                 "resolution": "default", "time_limit": 1,
-                 "substrate": {"kind": "elastic", "softness": [1000.0], "h_over_a": [1000],
+                 "resolution": "accurate", "time_limit": 1,
+                 "substrate": {"kind": "elastic", "softness": [10000.0], "h_over_a": [1000],
                                "transmission": ["vectorial"]}},
     },
     "convergence": {
