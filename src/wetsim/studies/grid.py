@@ -175,8 +175,8 @@ def time_limits(config, studies, rungs):
 
 
 #: Rules of the workflow: no target may take one of their names.
-RULE_NAMES = ("all", "numba_cache", "solve_case", "accuracy_cost", "study_dataset", "figure",
-              "scene_figure", "table", "scene_cases")
+RULE_NAMES = ("all", "numba_cache", "solve_case", "solve_analytic_case", "accuracy_cost",
+              "study_dataset", "figure", "scene_figure", "table", "scene_cases")
 
 
 @dataclass(frozen=True)
