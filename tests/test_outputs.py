@@ -30,6 +30,12 @@ def test_the_outputs_are_the_modules_that_draw_or_tabulate():
     assert modules - figures - tables == {"common", "style", "accuracy_cost"}
     assert {name for name in figures if outputs.output(name).READS_CASE_FILES} == {
         "fig1_profiles", "lens_profiles"}
+    # the registry reads the sources; importing the modules says the same
+    for kind, function in outputs.KINDS.items():
+        assert outputs.names(kind) == sorted(
+            name for name in modules if hasattr(outputs.output(name), function)), kind
+    for name in figures:
+        assert outputs.reads_case_files(name) == outputs.output(name).READS_CASE_FILES
 
 
 def soft_end_dataset(theta_Y, gamma_SV, corner_angles):

@@ -97,7 +97,7 @@ def drawing_code(name):
 # A figure is drawn from the case files of its studies too (interface profiles) when its
 # output module says so.
 def reads_case_files(name):
-    return wetsim.outputs.output(name).READS_CASE_FILES
+    return wetsim.outputs.reads_case_files(name)
 
 
 wildcard_constraints:

@@ -32,6 +32,7 @@ result, and its id (the file name) covers all of it: readable names and
 part does not pin every value exactly.
 """
 
+import functools
 import hashlib
 import json
 import math
@@ -176,11 +177,13 @@ class Case:
             del mapping["closure_k"]
         return mapping
 
+    @functools.cache          # a case is immutable; the workflow asks for it per job
     def digest(self):
         """Short stable hash of :meth:`identity` (8 hex digits of its SHA-256)."""
         text = json.dumps(self.identity(), sort_keys=True, allow_nan=True)
         return hashlib.sha256(text.encode()).hexdigest()[:8]
 
+    @functools.cache
     def case_id(self):
         """Stable, readable file stem that covers every result-changing value.
 

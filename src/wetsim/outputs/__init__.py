@@ -4,7 +4,8 @@ One module per output, named as the output is in ``config/config.yaml`` (``figur
 ``tables:``): it holds the output's computation, its drawing and its caption, so adding
 an output is one module here plus its config entry.  The package is the registry:
 :func:`output` imports ``wetsim.outputs.<name>``, :func:`names` lists the modules of a
-kind.  A module is
+kind and :func:`reads_case_files` says whether a figure reads case files (both from the
+sources).  A module is
 
 * a table when it defines ``table(datasets) -> (columns, rows)`` (written as CSV,
   Markdown and HTML by :mod:`wetsim.outputs.common`) and
@@ -26,8 +27,11 @@ the two tables and the figure of the rule of that name, drawn from the rungs of 
 May import: :mod:`wetsim.io` and the layers below, matplotlib.
 """
 
+import ast
+import functools
 import importlib
 import pkgutil
+from pathlib import Path
 
 #: What makes a module an output of each kind.
 KINDS = {"figure": "draw", "table": "table"}
@@ -39,6 +43,38 @@ def output(name):
 
 
 def names(kind):
-    """The names of the outputs of ``kind`` (``figure`` or ``table``), sorted."""
+    """The names of the outputs of ``kind`` (``figure`` or ``table``), sorted: the modules
+    that bind its function at their top level.  Read from the sources, so that the
+    workflow, which asks at every start, imports no output (nor matplotlib)."""
     return sorted(module.name for module in pkgutil.iter_modules(__path__)
-                  if hasattr(output(module.name), KINDS[kind]))
+                  if KINDS[kind] in _top_level(module.name)[0])
+
+
+def reads_case_files(name):
+    """The figure ``name``'s ``READS_CASE_FILES`` (a literal ``True`` or ``False`` at its
+    top level), read from its source."""
+    flags = _top_level(name)[1]
+    if "READS_CASE_FILES" not in flags:
+        raise ValueError(f"wetsim.outputs.{name} sets no READS_CASE_FILES = True or False")
+    return flags["READS_CASE_FILES"]
+
+
+@functools.cache
+def _top_level(name):
+    """The names a module of the package binds at its top level (by ``def``, an assignment
+    or an import), and those of them bound to a literal True or False."""
+    tree = ast.parse(Path(__path__[0], f"{name}.py").read_text())
+    bound, flags = set(), {}
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            bound.add(node.name)
+        elif isinstance(node, ast.ImportFrom):
+            bound.update(alias.asname or alias.name for alias in node.names)
+        elif isinstance(node, ast.Assign):
+            for target in node.targets:
+                if isinstance(target, ast.Name):
+                    bound.add(target.id)
+                    if isinstance(node.value, ast.Constant) and isinstance(node.value.value,
+                                                                           bool):
+                        flags[target.id] = node.value.value
+    return bound, flags
