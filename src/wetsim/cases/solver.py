@@ -33,16 +33,14 @@ from wetsim.physics.lens import LensProblem
 from wetsim.physics.rigid_wedge import RigidWedgeProblem
 from wetsim.physics.stress import surface_force
 
-#: Order of convergence of the DFT angles under refinement in the asymptotic
-#: range (measured 1.8-1.9 on flat and wedge solids) and the smallest order the
-#: error estimate assumes: the estimate observes the order from solves at
-#: spacings h, 2h and 4h (where 4h still resolves a) and keeps it in
-#: [MIN_ORDER, DFT_ORDER], so it is never below the order-2 estimate; on a
-#: steep solid surface (normal transmission, softness 1000: |du/dx| ~ 13) the
-#: angles converge far more slowly and the order-2 estimate understated the
-#: error about 10x (accuracy-cost study).
+#: The order of the Richardson estimate (docs/theory.md (M4)): the order observed from the
+#: solves at spacings h, 2h and 4h, kept in [MIN_ORDER, DFT_ORDER].  DFT_ORDER is the
+#: asymptotic order of the angles (second-order quadrature of smooth potentials), so the
+#: estimate is never below the classical order-2 one; MIN_ORDER is the least order the
+#: accuracy-cost ladders observe over three refinements, so an observed order below it
+#: says the 4h solve is pre-asymptotic, not that the angles converge that slowly.
 DFT_ORDER = 2.0
-MIN_ORDER = 0.5
+MIN_ORDER = 1.0
 #: docs/theory.md (M3e): a coupled case's solid nodes are re-placed along its solved surface
 #: until its segments there are within a factor 1 + FOLLOWS of the rule's spacing, at most
 #: MAX_REGRIDS times.
