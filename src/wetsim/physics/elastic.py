@@ -46,7 +46,7 @@ and Newton's residual and Jacobian.
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -84,6 +84,10 @@ NEAR_FIELD_EXTENT = 50.0
 #: its flat limits beyond (F differs from them by about beta a^2/(4 x^2));
 #: 12 a and 50 a give the same angles to 1e-5 rad at softness 10.
 DEPTH_EXTENT = 12.0
+#: Vectorial transmission: the solid's spacing at the line, out to the core, in units of
+#: the interface's ``spacing_at_line`` (docs/theory.md (M3f)); the tip's grading starts
+#: from it.
+VECTORIAL_SOLID_SPACING = 0.5
 #: Finite-difference step for the local (continuum, normal) derivatives, a.
 LOCAL_STEP = 1e-7
 #: Depth quadrature of F in the coupled solver (52 nodes); the angles agree
@@ -418,8 +422,11 @@ class ElasticProblem:
         (M3e)) instead of the material coordinate."""
         dft_extent = resolution.dft_extent
         extent = resolution.solid_extent(h_over_a)
-        wet, dry = (resolution.solid_arclengths(extent, dft_extent, softness,
-                                                along=along and along[face])
+        nodes = (replace(resolution,
+                         spacing_at_line=VECTORIAL_SOLID_SPACING * resolution.spacing_at_line)
+                 if transmission == "vectorial" else resolution)
+        wet, dry = (nodes.solid_arclengths(extent, dft_extent, softness,
+                                           along=along and along[face])
                     for face in ("wet", "dry"))
         # the contact line is node c, at x = 0
         solid = ElasticSolid(np.concatenate([-wet[:0:-1], dry]), len(wet) - 1, theta_Y,
