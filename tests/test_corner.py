@@ -2,8 +2,8 @@
 
 Truths: the paper's eqs. 5-6 and 8 (coded independently in wetsim.physics.wedge),
 Neumann's triangle, the closed-form tilt split of a membrane on a local
-foundation, a membrane on the elastic half-space (a continuum model without
-DFT), and the coupled DFT numerics' own force balance.
+foundation, and the coupled DFT numerics' own force balance (the membrane on the
+elastic half-space, without DFT, is tests/test_continuum.py's).
 """
 
 import math
@@ -14,7 +14,6 @@ import pytest
 from wetsim.cases.case import case_from_mapping
 from wetsim.cases.resolution import PRESETS
 from wetsim.cases.solver import CORNER_DISTANCE, solve_case
-from wetsim.kernels.layer import influence_matrix, node_weights
 from wetsim.numerics import geometry
 from wetsim.numerics.continuation import solve_with_continuation
 from wetsim.physics import corner, wedge
@@ -80,44 +79,6 @@ def test_normal_soft_limit_is_neumanns_triangle(theta_Y, gamma_SV):
     assert np.max(np.abs(V)) < 1e-12
     assert math.tan(theta_SV) / math.tan(theta_SL) == pytest.approx(
         math.sqrt(gamma_wet / gamma_dry), rel=1e-10)
-
-
-def membrane_slopes(gamma_wet, gamma_dry, softness, distance):
-    """Slopes (wet, dry) at +-distance of a membrane of tensions gamma_wet (x < 0) and
-    gamma_dry on the incompressible half-space under a unit upward line force at x = 0 (the
-    pull of the liquid; the tilts of the ridge it raises are positive):
-    u_z = softness G_zz (f delta + d/dx(Gamma du_z/dx)), small slopes."""
-    s = [0.0]
-    step = 0.25
-    while s[-1] < 2e6:
-        s.append(s[-1] + step)
-        step *= 1.04
-    s = np.array(s)
-    x = np.concatenate([-s[:0:-1], s])
-    n, c = len(x), len(s) - 1
-    G = influence_matrix(x, math.inf, 1.0, ref_length=s[-1])[n:, n:]
-    w = node_weights(x)
-    tension = np.where(0.5 * (x[1:] + x[:-1]) < 0, gamma_wet, gamma_dry) / np.diff(x)
-    T = np.zeros((n, n))
-    inner = np.arange(1, n - 1)
-    T[inner, inner - 1] = tension[:-1] / w[inner]
-    T[inner, inner + 1] = tension[1:] / w[inner]
-    T[inner, inner] = -(tension[:-1] + tension[1:]) / w[inner]
-    load = np.zeros(n)
-    load[c] = 1.0 / w[c]
-    u = np.linalg.solve(np.eye(n) - softness * G @ T, softness * G @ load)
-    wet, dry = np.argmin(np.abs(x + distance)), np.argmin(np.abs(x - distance))
-    return (u[c] - u[wet]) / (-x[wet]), (u[c] - u[dry]) / x[dry]
-
-
-@pytest.mark.parametrize("gamma_wet, gamma_dry", [(2.0, 1.0), (4.0, 1.0), (3.0, 2.0)])
-def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
-    """(C5) on the half-space: a membrane model without DFT gives tan ratio
-    sqrt(Gamma_wet/Gamma_dry) near the line (distance 3 a, elastic length 1e3 a), and the
-    tensions carry the line force."""
-    wet, dry = membrane_slopes(gamma_wet, gamma_dry, 1000.0, 3.0)
-    assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=3e-3)
-    assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
 
 
 @pytest.fixture(scope="module")

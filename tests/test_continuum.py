@@ -1,0 +1,132 @@
+"""The continuum ridge (docs/theory.md section 4.7): a membrane of tension on the elastic
+solid, pulled by the liquid's line force.
+
+Truths: the equal-tension half-space ridge in closed form (R3, from the Fourier transform
+of (E2) and the auxiliary functions of the sine and cosine integrals, coded here from
+scipy's ``sici``), the thin layer's ridge (R3b) approached at its asymptotic order, the
+tilt split (C5) on a local foundation, and the force the bulk must carry.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.interpolate import CubicSpline
+from scipy.special import sici
+
+from wetsim.cases.resolution import PRESETS
+from wetsim.kernels.layer import node_weights
+from wetsim.physics import continuum, corner
+
+DEFAULT = PRESETS["default"]
+
+
+def depth_below_tip(x, softness, tension, force):
+    """(R3): u_z(0) - u_z(x) of the equal-tension half-space under a concentrated force."""
+    ell = 1.5 * softness * tension
+    X = np.abs(x) / ell
+    si, ci = sici(X)
+    g = -ci * np.cos(X) - (si - math.pi / 2) * np.sin(X)
+    return force * ell / (math.pi * tension) * (g + np.log(X) + np.euler_gamma)
+
+
+def half_space_depths(resolution, softness, tension, theta_L, probe):
+    """The solved ridge's depth below its tip at ``probe`` (a), a cubic spline in ln x of
+    the dry side's nodes (the profile is smooth there)."""
+    x, c = continuum.ridge_nodes(resolution, softness, math.inf, tension)
+    ridge = continuum.solve_ridge(softness, math.inf, tension, tension, theta_L, x, c)
+    dry = x > 0
+    return CubicSpline(np.log(x[dry]), -ridge.profile()[dry])(np.log(probe))
+
+
+@pytest.mark.parametrize("softness, tension, theta_L", [(1000.0, 1.0, math.pi / 2),
+                                                         (30.0, 0.4, 1.1)])
+def test_equal_tension_half_space_ridge_is_the_closed_form(softness, tension, theta_L):
+    """From 0.1 a to 100 elastocapillary lengths the profile converges at order 2 to (R3),
+    and its Richardson extrapolation is (R3) within 1e-6 of the depth at the far end."""
+    ell = 1.5 * softness * tension
+    probe = np.geomspace(0.1, 100 * ell, 60)
+    exact = depth_below_tip(probe, softness, tension, math.sin(theta_L))
+    coarse, fine = (half_space_depths(DEFAULT.refined(f), softness, tension, theta_L, probe)
+                    for f in (1, 2))
+    order = math.log2(np.max(np.abs(coarse - exact)) / np.max(np.abs(fine - exact)))
+    assert 1.8 < order < 2.2
+    extrapolated = fine + (fine - coarse) / 3
+    assert np.max(np.abs(extrapolated - exact)) < 1e-6 * exact[-1]
+
+
+def test_thin_layer_ridge_tends_to_its_closed_form_at_second_order():
+    """On a layer much thinner than lambda = (s Gamma h^3)^(1/4) the ridge is (R3b); the
+    tip's height differs from it by O((h/lambda)^2): halving h/lambda quarters it."""
+    h, tension = 10.0, 1.0
+    misses = []
+    for softness in (1.6e4, 2.56e5):          # h/lambda = 0.158, 0.079
+        lam = (softness * tension * h ** 3) ** 0.25
+        x, c = continuum.ridge_nodes(DEFAULT, softness, h, tension)
+        ridge = continuum.solve_ridge(softness, h, tension, tension, math.pi / 2, x, c)
+        xi = np.abs(x) / (math.sqrt(2) * lam)
+        exact = lam / (2 * math.sqrt(2) * tension) * np.exp(-xi) * (np.cos(xi) - np.sin(xi))
+        misses.append(ridge.height / exact[c] - 1)
+        assert np.max(np.abs(ridge.u_z - exact)) < 1.2 * abs(misses[-1]) * exact[c]
+    assert abs(misses[0]) < 0.02
+    assert 3.5 < misses[0] / misses[1] < 4.5
+
+
+@pytest.mark.parametrize("gamma_wet, gamma_dry", [(2.0, 1.0), (4.0, 1.0), (3.0, 2.0)])
+def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
+    """(C5) on the half-space: near the line (3 a, elastocapillary length 1.5e3-6e3 a) the
+    slope ratio is sqrt(Gamma_wet/Gamma_dry), and the two tensions carry the line force."""
+    x, c = continuum.ridge_nodes(DEFAULT, 1000.0, math.inf, max(gamma_wet, gamma_dry))
+    ridge = continuum.solve_ridge(1000.0, math.inf, gamma_wet, gamma_dry, math.pi / 2, x, c)
+    wet, dry = ridge.slopes(3.0)
+    assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=3e-3)
+    assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
+
+
+@pytest.mark.parametrize("h_over_a, spread", [(300.0, 0.0), (300.0, 1.0), (math.inf, 1.0)])
+def test_the_bulk_carries_the_line_force(h_over_a, spread):
+    """(R2), (R4): the tractions on the bulk, load and tension, add up to the liquid's pull
+    plus the tension's jump, whatever the membrane's shape."""
+    theta_L, gamma_wet, gamma_dry = 1.3, 1.7, 0.7
+    x, c = continuum.ridge_nodes(DEFAULT, 100.0, h_over_a, gamma_wet)
+    ridge = continuum.solve_ridge(100.0, h_over_a, gamma_wet, gamma_dry, theta_L, x, c,
+                                  spread=spread)
+    w = node_weights(x)
+    T = continuum.tension_operator(x, c, gamma_wet, gamma_dry)
+    F_x, F_z = ridge.force
+    assert (F_x, F_z) == pytest.approx((-math.cos(theta_L) + gamma_dry - gamma_wet,
+                                        math.sin(theta_L)), abs=1e-15)
+    assert w @ (continuum.line_load(x, c, F_z, spread) + T @ ridge.u_z) == pytest.approx(
+        F_z, abs=1e-10)
+    assert ridge.tension_force() == pytest.approx(0.0, abs=1e-10)
+
+
+def test_young_and_vectorial_tensions_give_their_horizontal_forces():
+    """(R2) with (T8): at Young's angle no horizontal force with normal transmission's
+    tensions; -(1 + cos theta_Y) with vectorial transmission's, the f_t of (T5)."""
+    theta_Y, gamma_SV = 0.96, 1.0
+    for transmission, expected in (("normal", 0.0), ("vectorial", -(1 + math.cos(theta_Y)))):
+        wet, dry = corner.effective_tensions(theta_Y, gamma_SV, transmission)
+        assert continuum.bulk_force(theta_Y, wet, dry)[0] == pytest.approx(expected, abs=1e-15)
+
+
+def test_a_spread_force_tilts_the_faces_less_by_the_lorentzians_far_weight():
+    """Between the spread's width b and the elastocapillary length the faces are straight,
+    and spreading the force over a Lorentzian moves the slope at x by the weight of the
+    load beyond the line, 2 b/(pi x) of it (that part pulls the other face): the slope
+    changes by (2/pi)(b/x), relatively, to O(b/x)^2 and O(x/ell)."""
+    x, c = continuum.ridge_nodes(DEFAULT, 1000.0, math.inf, 1.0)
+    sharp, spread = (continuum.solve_ridge(1000.0, math.inf, 1.0, 1.0, 1.2, x, c, spread=b)
+                     for b in (0.0, 1.0))
+    for distance in (30.0, 100.0):
+        slope_sharp, slope_spread = (np.interp(distance, x, np.gradient(ridge.u_z, x))
+                                     for ridge in (sharp, spread))
+        change = 1 - slope_spread / slope_sharp
+        assert change * distance == pytest.approx(2 / math.pi, rel=0.1)
+
+
+@pytest.mark.parametrize("gamma_wet, gamma_dry", [(0.0, 1.0), (1.0, -0.5)])
+def test_a_membrane_without_tension_is_refused(gamma_wet, gamma_dry):
+    x, c = continuum.ridge_nodes(DEFAULT, 10.0, math.inf, 1.0)
+    with pytest.raises(ValueError, match="tensions must be positive"):
+        continuum.solve_ridge(10.0, math.inf, gamma_wet, gamma_dry, 1.0, x, c)
