@@ -24,6 +24,8 @@ KINDS = {
     "analytic_lens": {"model": "analytic", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
     "dft_lens": {"model": "dft", "gamma_SV": 1.5, "substrate": {"kind": "liquid"}},
     "dft_drop": {"model": "dft", "substrate": {"kind": "rigid"}, "drop": {"half_width": 50}},
+    "continuum": {"model": "continuum", "substrate": {"kind": "elastic", "softness": 100.0,
+                                                      "h_over_a": 1000}},
 }
 
 

@@ -496,6 +496,18 @@ CASES = [
       "resolution": {"spacing_at_line": 0.9}}, False),
     ({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0, "substrate": {"kind": "rigid"},
       "drop": {}}, False),
+    ({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+      "substrate": {"kind": "elastic", "softness": 4e4, "h_over_a": 2e4},
+      "line_force": {"liquid_angle": "neumann", "spread": 1.0}}, True),
+    ({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+      "substrate": {"kind": "elastic", "softness": 10}, "line_force": {"liquid_angle": 1.2}},
+     True),
+    ({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+      "substrate": {"kind": "elastic", "softness": 10}, "line_force": {"liquid_angle": "eq8"}},
+     False),
+    ({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+      "substrate": {"kind": "elastic", "softness": 10}, "line_force": {"spread": "1 um"}},
+     False),
 ]
 
 

@@ -8,15 +8,18 @@ tilt split (C5) on a local foundation, and the force the bulk must carry.
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
 from scipy.special import sici
 
+from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.cases.resolution import PRESETS
+from wetsim.cases.solver import continuum_pull_angle, solve_case, solver_name
 from wetsim.kernels.layer import node_weights
-from wetsim.physics import continuum, corner
+from wetsim.physics import continuum, corner, wedge
 
 DEFAULT = PRESETS["default"]
 
@@ -130,3 +133,67 @@ def test_a_membrane_without_tension_is_refused(gamma_wet, gamma_dry):
     x, c = continuum.ridge_nodes(DEFAULT, 10.0, math.inf, 1.0)
     with pytest.raises(ValueError, match="tensions must be positive"):
         continuum.solve_ridge(10.0, math.inf, gamma_wet, gamma_dry, 1.0, x, c)
+
+
+def test_a_continuum_case_carries_its_angles_with_honest_error_bars():
+    """theta_Y = pi/2 with normal transmission: both faces have the tension gamma_SV, the pull
+    is vertical, and on the half-space the faces' chords at 1 a are (R3)'s.  The case's
+    Richardson estimate bounds its distance to (R3)."""
+    case = case_from_mapping({"model": "continuum", "theta_Y": math.pi / 2, "gamma_SV": 0.8,
+                              "substrate": {"kind": "elastic", "softness": 300.0}})
+    result = solve_case(case)
+    assert result.status == "converged" and solver_name(case) == "continuum"
+    tilt = math.atan(depth_below_tip(np.array([1.0]), 300.0, 0.8, 1.0)[0])
+    for name, exact in (("theta_SL", tilt), ("theta_SV", tilt),
+                        ("theta_S", math.pi - 2 * tilt), ("theta_L", math.pi / 2 + tilt)):
+        assert result.values[name] == pytest.approx(exact, abs=1e-3), name
+    for name, exact in (("theta_S", math.pi - 2 * tilt), ("theta_L", math.pi / 2 + tilt)):
+        assert abs(result.values[name] - exact) < 3 * result.values[f"{name}_error"], name
+    assert (result.values["f_x"], result.values["f_z"]) == pytest.approx((0.0, 1.0), abs=1e-15)
+
+
+@pytest.mark.parametrize("source, expected", [
+    ("young", lambda c: c.theta_Y),
+    ("wedge", lambda c: (lambda a: a.theta_L - a.theta_SL)(
+        wedge.solve(c.theta_Y, c.gamma_SV, c.softness, c.transmission, c.closure_k))),
+    (1.2, lambda c: 1.2)])
+def test_the_pull_takes_its_angle_from_the_source_named(source, expected):
+    case = case_from_mapping({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+                              "substrate": {"kind": "elastic", "softness": 30.0},
+                              "line_force": {"liquid_angle": source}})
+    assert continuum_pull_angle(case) == pytest.approx(expected(case), abs=1e-15)
+
+
+def test_the_soft_limits_pull_balances_neumanns_triangle():
+    """With normal transmission the soft limit's pull is the liquid-vapour direction of
+    Neumann's triangle: with the faces' tensions along the tilted faces the line is in
+    equilibrium (C3)."""
+    case = case_from_mapping({"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+                              "substrate": {"kind": "elastic", "softness": 30.0},
+                              "line_force": {"liquid_angle": "neumann"}})
+    pull = continuum_pull_angle(case)
+    _, _, theta_SL, theta_SV = corner.normal_soft_limit(case.theta_Y, case.gamma_SV)
+    balance = (np.array(continuum.line_force(pull))
+               + case.gamma_SL * np.array([-math.cos(theta_SL), -math.sin(theta_SL)])
+               + case.gamma_SV * np.array([math.cos(theta_SV), -math.sin(theta_SV)]))
+    assert np.max(np.abs(balance)) < 1e-12
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"line_force": {"liquid_angle": "eq8"}},
+     "case.line_force.liquid_angle = 'eq8' is not one of young, neumann, wedge"),
+    ({"line_force": {"spread": "1 um"}}, "case.line_force.spread"),
+    ({"line_force": {"spread": -1.0}}, "case.line_force.spread"),
+    ({"line_force": {"liquid_angle": 4.0}}, "case.line_force.liquid_angle"),
+    ({"substrate": {"kind": "rigid"}}, "the continuum model is an elastic solid"),
+    ({"substrate": {"kind": "elastic", "softness": 0}}, "softness in (0, inf)"),
+    ({"gamma_SV": 0.7, "line_force": {"liquid_angle": "neumann"}},
+     "case.line_force.liquid_angle = neumann"),
+    ({"model": "dft"}, "only a continuum case (model: continuum) takes a line force"),
+])
+def test_a_continuum_case_with_bad_input_is_refused_naming_the_key(change, message):
+    mapping = {"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
+               "substrate": {"kind": "elastic", "softness": 30.0},
+               "line_force": {"liquid_angle": "young"}, **change}
+    with pytest.raises(ParameterError, match=re.escape(message)):
+        case_from_mapping(mapping)

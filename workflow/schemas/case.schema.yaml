@@ -14,9 +14,11 @@ additionalProperties: false
 required: [theta_Y, gamma_SV, substrate]
 properties:
   model:
-    enum: [analytic, dft]
+    enum: [analytic, dft, continuum]
     default: analytic
-    description: "analytic: the wedge model, paper eqs. 3-8; dft: the sharp-kink DFT"
+    description: >-
+      analytic: the wedge model, paper eqs. 3-8; dft: the sharp-kink DFT; continuum: the
+      elastocapillary ridge under the liquid's line force (docs/theory.md 4.7)
   theta_Y:
     $ref: "config.schema.yaml#/$defs/number"
     description: Young's angle, rad, in (0, pi)
@@ -76,6 +78,23 @@ properties:
       half_width:
         $ref: "config.schema.yaml#/$defs/number"
         description: half-width / a, in [5, 1e6]
+  line_force:
+    type: object
+    additionalProperties: false
+    description: "continuum only: the liquid's pull on the line (docs/theory.md (R2), (R5))"
+    properties:
+      liquid_angle:
+        oneOf:
+          - {enum: [young, neumann, wedge]}
+          - $ref: "config.schema.yaml#/$defs/number"
+        default: young
+        description: >-
+          the pull's angle to the undeformed surface: young (theta_Y), neumann (the corner's
+          soft limit), wedge (eqs. 3-8), or a value in rad, in (0, pi)
+      spread:
+        $ref: "config.schema.yaml#/$defs/number"
+        default: 0.0
+        description: half-width (units of a) of the Lorentzian the force is spread over, in [0, 1e6]; 0 = concentrated
   measure_distance:
     $ref: "config.schema.yaml#/$defs/number"
     default: 1.0

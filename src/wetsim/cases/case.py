@@ -4,6 +4,7 @@ A case is the unit of work of the pipeline and of ``wetsim solve``.  It is
 written as a mapping (YAML or JSON)::
 
     model: analytic            # analytic (paper eqs. 3-8) | dft (sharp-kink DFT)
+                               # | continuum (the ridge of docs/theory.md section 4.7)
     theta_Y: 0.96              # Young's angle, rad, in (0, pi)
     gamma_SV: 1.0              # solid-vapour tension / gamma, > 0
     substrate:                 # the effects the scene calls for
@@ -14,6 +15,10 @@ written as a mapping (YAML or JSON)::
       horizontal_displacement: false  # dft: surface moved by u_x too (default: heights u_z(x))
     drop: {half_width: 1000}   # dft, rigid flat solid: a finite 2-D drop, contact lines at
                                # +-R (units of a); absent: the semi-infinite wedge
+    line_force:                # continuum: the liquid's pull on the line
+      liquid_angle: young      # its angle to the undeformed surface: young | neumann (the
+                               # corner's soft limit) | wedge (eqs. 3-8) | a value, rad
+      spread: 0                # half-width of its Lorentzian, a (0: concentrated)
     measure_distance: 1.0      # arclength (units of a) of the chords that define the angles
     closure_k: 0.477           # prefactor of the closure eq. 4 (analytic model)
     resolution: default        # dft: a preset (fast, default, accurate), explicit values,
@@ -44,12 +49,16 @@ from wetsim.cases.validation import (
     check_choice,
     check_keys,
     check_number,
+    parse_number,
 )
-from wetsim.physics.wedge import FLAMANT_K, TRANSMISSIONS
+from wetsim.physics.wedge import FLAMANT_K, TRANSMISSIONS, neumann_angles
 
-__all__ = ["Case", "Drop", "Elastic", "Liquid", "ParameterError", "Rigid", "case_from_mapping"]
+__all__ = ["Case", "Drop", "Elastic", "LineForce", "Liquid", "ParameterError", "Rigid",
+           "case_from_mapping"]
 
-MODELS = ("analytic", "dft")
+MODELS = ("analytic", "dft", "continuum")
+#: Where a continuum case takes the angle of the liquid's pull from (docs/theory.md 4.7).
+LIQUID_ANGLE_SOURCES = ("young", "neumann", "wedge")
 #: The coupled DFT-elasticity solver: largest softness, transmission models.
 DFT_MAX_SOFTNESS = 1e5
 DFT_TRANSMISSIONS = ("normal", "vectorial")
@@ -93,6 +102,16 @@ class Drop:
 
 
 @dataclass(frozen=True)
+class LineForce:
+    """The liquid's pull on the line of a continuum ridge (docs/theory.md (R2), (R5)): its
+    angle to the undeformed surface, from a source of :data:`LIQUID_ANGLE_SOURCES` or a
+    value (rad), spread over a Lorentzian of half-width ``spread`` (a; 0: concentrated)."""
+
+    liquid_angle: str | float = "young"
+    spread: float = 0.0
+
+
+@dataclass(frozen=True)
 class Case:
     """One fully specified, validated case."""
 
@@ -104,6 +123,7 @@ class Case:
     closure_k: float = FLAMANT_K
     resolution: Resolution = PRESETS["default"]
     drop: Drop | None = None
+    line_force: LineForce | None = None
 
     @property
     def gamma_SL(self):
@@ -164,12 +184,18 @@ class Case:
 
         The analytic model uses neither the resolution nor the chord length
         (its angles are those of wedges), nor, on a rigid solid, the
-        closure; the DFT never uses the closure.
+        closure; the DFT never uses the closure, the continuum only for the angle of the
+        wedge model.
         """
         mapping = self.to_mapping()
         if self.drop is None:
             del mapping["drop"]
-        if self.model == "analytic":
+        if self.line_force is None:
+            del mapping["line_force"]
+        if self.model == "continuum":
+            if self.line_force.liquid_angle != "wedge":
+                del mapping["closure_k"]
+        elif self.model == "analytic":
             del mapping["resolution"], mapping["measure_distance"]
             if self.substrate.kind == "rigid":
                 del mapping["closure_k"]
@@ -208,6 +234,13 @@ class Case:
         if self.drop is not None:
             parts.append(f"R{format_value(self.half_width)}")
             numbers.append(self.half_width)
+        if self.line_force is not None:
+            angle = self.line_force.liquid_angle
+            parts.append(f"L{angle if isinstance(angle, str) else format_value(angle)}")
+            numbers += [] if isinstance(angle, str) else [angle]
+            if self.line_force.spread:
+                parts.append(f"b{format_value(self.line_force.spread)}")
+                numbers.append(self.line_force.spread)
         identity = self.identity()
         exact = True
         if "resolution" in identity:
@@ -253,6 +286,42 @@ def drop_from_mapping(mapping, where):
     if "half_width" not in mapping:
         raise ParameterError(f"{where}.half_width is required (units of a)")
     return Drop(check_number("half_width", mapping["half_width"], f"{where}.half_width"))
+
+
+def line_force_from_mapping(mapping, where):
+    """A continuum case's :class:`LineForce` (absent: Young's angle, concentrated); None for
+    the other models, which refuse the key."""
+    model = mapping.get("model", "analytic")
+    force = mapping.get("line_force")
+    if model != "continuum":
+        if force is not None:
+            raise ParameterError(f"{where}: only a continuum case (model: continuum) takes a "
+                                 f"line force; the {model} model computes its own")
+        return None
+    force = {} if force is None else force
+    check_keys(force, {"liquid_angle", "spread"}, where)
+    angle = force.get("liquid_angle", "young")
+    if isinstance(angle, str) and parse_number(angle) is None:
+        angle = check_choice(angle, LIQUID_ANGLE_SOURCES, f"{where}.liquid_angle")
+    else:
+        angle = check_number("liquid_angle", angle, f"{where}.liquid_angle")
+    return LineForce(angle, check_number("spread", force.get("spread", 0.0), f"{where}.spread"))
+
+
+def check_continuum(case, where):
+    """A continuum ridge needs an elastic solid of finite, positive softness, no drop (so
+    far), and, for the soft limit's angle with normal transmission, a Neumann triangle."""
+    if case.substrate.kind != "elastic" or not 0.0 < case.softness < math.inf:
+        raise ParameterError(
+            f"{where}.substrate: the continuum model is an elastic solid of softness in "
+            f"(0, inf), got {case.substrate}")
+    if case.drop is not None:
+        raise ParameterError(f"{where}.drop: the continuum model has no drop so far")
+    if case.line_force.liquid_angle == "neumann" and case.transmission == "normal":
+        try:
+            neumann_angles(case.theta_Y, case.gamma_SV)
+        except ValueError as error:
+            raise ParameterError(f"{where}.line_force.liquid_angle = neumann: {error}") from None
 
 
 def check_drop(case, where):
@@ -316,7 +385,7 @@ def case_from_mapping(mapping, where="case"):
     gamma_SL = gamma_SV - cos theta_Y is not positive.
     """
     check_keys(mapping, {"model", "theta_Y", "gamma_SV", "substrate", "measure_distance",
-                         "closure_k", "resolution", "drop"}, where)
+                         "closure_k", "resolution", "drop", "line_force"}, where)
     for key in ("theta_Y", "gamma_SV", "substrate"):
         if key not in mapping:
             raise ParameterError(f"{where}.{key} is required")
@@ -334,9 +403,12 @@ def case_from_mapping(mapping, where="case"):
         resolution=resolution_from(mapping.get("resolution"), f"{where}.resolution", kind,
                                    substrate.softness if substrate.kind == "elastic" else 0.0),
         drop=drop_from_mapping(mapping.get("drop"), f"{where}.drop"),
+        line_force=line_force_from_mapping(mapping, f"{where}.line_force"),
     )
     if case.drop is not None:
         check_drop(case, f"{where}.drop")
+    if case.model == "continuum":
+        check_continuum(case, where)
     if case.model == "dft" and case.substrate.kind == "elastic":
         if not case.softness <= DFT_MAX_SOFTNESS:
             raise ParameterError(

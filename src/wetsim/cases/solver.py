@@ -25,7 +25,7 @@ from wetsim.cases.validation import ParameterError
 from wetsim.kernels.layer import node_weights
 from wetsim.numerics import geometry
 from wetsim.numerics.continuation import solve_near, solve_with_continuation
-from wetsim.physics import elastic_drop, wedge
+from wetsim.physics import continuum, corner, elastic_drop, wedge
 from wetsim.physics.drop import DropProblem
 from wetsim.physics.elastic import ElasticProblem, contact_angles
 from wetsim.physics.interface import SolidShape
@@ -130,6 +130,85 @@ def solve_analytic(case):
     values["closure_k"] = case.closure_k
     return CaseResult(case, values, converged=True, residual=residual, iterations=iterations,
                       wall_time=time.perf_counter() - start, resolution=resolution)
+
+
+def continuum_pull_angle(case):
+    """The angle of the liquid's pull to the undeformed surface for a continuum case
+    (docs/theory.md (R2)): Young's angle; the corner's soft limit (Neumann's triangle
+    turned as (C5) with normal transmission, (C4)-(C5) with vectorial) or eqs. 3-8 closed by
+    eq. 4, each as its liquid angle less the wet face's tilt; or the given value."""
+    source = case.line_force.liquid_angle
+    if source == "young":
+        return case.theta_Y
+    if source == "neumann":
+        limit = (corner.normal_soft_limit if case.transmission == "normal"
+                 else corner.vectorial_soft_limit)
+        theta_L, _, theta_SL, _ = limit(case.theta_Y, case.gamma_SV)
+        return theta_L - theta_SL
+    if source == "wedge":
+        angles = wedge.solve(case.theta_Y, case.gamma_SV, case.softness, case.transmission,
+                             case.closure_k)
+        return angles.theta_L - angles.theta_SL
+    return source
+
+
+def _continuum_ridge(case, resolution, pull):
+    """The continuum ridge of ``case`` at ``resolution`` (:func:`wetsim.physics.continuum.
+    solve_ridge`): the faces' tensions of the case's transmission (T8)."""
+    gamma_wet, gamma_dry = corner.effective_tensions(case.theta_Y, case.gamma_SV,
+                                                     case.transmission)
+    x, c = continuum.ridge_nodes(resolution, case.softness, case.h_over_a,
+                                 max(gamma_wet, gamma_dry))
+    return continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, pull, x, c,
+                                 spread=case.line_force.spread)
+
+
+def _continuum_angles(ridge, pull, ell):
+    """``(theta_L, theta_S, theta_SL, theta_SV, ridge_height)`` of a continuum ridge: the
+    faces' tilts on chords of length ``ell`` from the tip, the pull's angle against the wet
+    chord, and the tip's height."""
+    wet, dry = ridge.slopes(ell)
+    theta_SL, theta_SV = math.atan(wet), math.atan(dry)
+    return pull + theta_SL, math.pi - theta_SL - theta_SV, theta_SL, theta_SV, ridge.height
+
+
+def solve_continuum(case):
+    """The continuum ridge (docs/theory.md section 4.7): the membrane of the faces' tensions
+    on the layer, pulled at the line; Richardson errors from the ridges at 2 and 4 times the
+    spacing (:func:`_richardson_error`)."""
+    start = time.perf_counter()
+    pull = continuum_pull_angle(case)
+    ridge = _continuum_ridge(case, case.resolution, pull)
+    coarser = _coarser(case.resolution)
+    estimates = [_continuum_angles(_continuum_ridge(case, resolution, pull), pull,
+                                   case.measure_distance) if resolution else (math.nan,) * 5
+                 for resolution in (case.resolution.refined(0.5), coarser)]
+    names = ("theta_L", "theta_S", "theta_SL", "theta_SV", "ridge_height")
+    values = dict(zip(names, _continuum_angles(ridge, pull, case.measure_distance)))
+    for name, coarse, coarsest in zip(names, *estimates):
+        if name in ("theta_L", "theta_S", "ridge_height"):
+            values[f"{name}_error"], order = _richardson_error(values[name], coarse, coarsest)
+            if name == "theta_L":
+                values["theta_L_order"] = order
+    slopes = np.abs(np.gradient(ridge.u_z, ridge.x))
+    gradient = float(max(slopes.max(), np.abs(np.gradient(ridge.u_x, ridge.x)).max()))
+    values.update(pull_angle=pull, f_x=ridge.force[0], f_z=ridge.force[1],
+                  elastocapillary_length=continuum.elastocapillary_length(
+                      case.softness, max(ridge.gamma_wet, ridge.gamma_dry)),
+                  max_displacement_gradient=gradient, measure_distance=case.measure_distance)
+    warning = ""
+    if gradient > LINEAR_ELASTICITY_LIMIT:
+        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface (the continuum ridge also "
+                   f"takes its slopes small)")
+    describe = (f"continuum ridge: {len(ridge.x)} surface nodes out to "
+                f"{ridge.x[-1]:.4g} a, spacing {case.resolution.spacing_at_line:g} a at the line, "
+                f"ratio {case.resolution.solid_growth_ratio:g}; one linear solve")
+    return CaseResult(case, values, converged=True, residual=0.0, iterations=1,
+                      wall_time=time.perf_counter() - start, resolution=describe,
+                      profiles={"x_solid": ("solid", ridge.x), "u_x": ("solid", ridge.u_x),
+                                "u_z": ("solid", ridge.u_z)},
+                      warning=warning)
 
 
 def _rigid_interface(case, resolution, deadline, near=None):
@@ -604,6 +683,10 @@ class Solver:
 SOLVERS = {
     "analytic": Solver(lambda case, deadline, progress: solve_analytic(case),
                        ("wetsim.physics.wedge",)),
+    "continuum": Solver(lambda case, deadline, progress: solve_continuum(case),
+                        ("wetsim.physics.continuum", "wetsim.physics.corner",
+                         "wetsim.physics.wedge", "wetsim.kernels.layer",
+                         "wetsim.cases.resolution")),
     "dft_rigid": Solver(lambda case, deadline, progress: solve_dft_rigid(case, deadline),
                         ("wetsim.physics.rigid_wedge", "wetsim.physics.stress",
                          "wetsim.numerics.geometry", "wetsim.cases.resolution")),
@@ -630,11 +713,11 @@ SOLVERS = {
 
 
 def solver_name(case):
-    """The key of :data:`SOLVERS` that solves ``case``: the analytic model; the DFT on a
-    liquid (the lens), on a rigid solid or at zero softness (a wedge or a drop), or on the
-    elastic layer (a wedge or a drop)."""
-    if case.model == "analytic":
-        return "analytic"
+    """The key of :data:`SOLVERS` that solves ``case``: the analytic or continuum model; the
+    DFT on a liquid (the lens), on a rigid solid or at zero softness (a wedge or a drop), or
+    on the elastic layer (a wedge or a drop)."""
+    if case.model in ("analytic", "continuum"):
+        return case.model
     if case.substrate.kind == "liquid":
         return "dft_lens"
     if case.substrate.kind == "rigid" or case.softness == 0.0:

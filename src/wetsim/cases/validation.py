@@ -48,6 +48,10 @@ RANGES = {
     "closure_k": Range(0.0, math.inf, True, True, "prefactor k of the closure eq. 4"),
     "time_limit": Range(1.0, math.inf, False, True, "wall time allowed per case, whole s"),
     "half_width": Range(5.0, 1e6, False, False, "half-width of a drop, units of a"),
+    "liquid_angle": Range(0.0, math.pi, True, True,
+                          "angle of the liquid's pull to the undeformed surface, rad"),
+    "spread": Range(0.0, 1e6, False, False,
+                    "half-width of the line force's Lorentzian, units of a (0: concentrated)"),
 }
 
 

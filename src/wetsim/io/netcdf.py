@@ -62,7 +62,12 @@ PARAMETER_DIMS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h
 #: in units of the molecular cut-off a: their units are "1" and their long name ends in
 #: "/ a" (the UDUNITS symbol "a" is the year).
 METADATA = {
-    "model": ("1", "model: analytic wedge model (eqs. 3-8) or dft (sharp-kink DFT numerics)"),
+    "model": ("1", "model: analytic wedge model (eqs. 3-8), dft (sharp-kink DFT numerics) or "
+                   "continuum (the elastocapillary ridge under the line force)"),
+    "pull_angle": ("rad", "continuum: angle of the liquid's pull on the line to the "
+                          "undeformed surface, measured in the liquid"),
+    "elastocapillary_length": ("1", "continuum: 3 softness Gamma / 2 of the more tense face "
+                                    "/ a"),
     "transmission": ("1", "force transmission in the solid surface layer (none: rigid)"),
     "theta_Y": ("rad", "Young's angle"),
     "gamma_SV": ("1", "solid-vapour tension / liquid-vapour tension"),

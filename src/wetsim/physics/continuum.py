@@ -97,13 +97,11 @@ class ContinuumRidge:
         return self.u_z - self.u_z[self.c]
 
     def slopes(self, distance):
-        """``(wet, dry)`` tilts of the two faces: the chords from the tip to the nodes
-        nearest ``-distance`` and ``+distance``, positive when the surface falls away from
-        the tip (the tilts of (C5))."""
-        wet = int(np.argmin(np.abs(self.x + distance)))
-        dry = int(np.argmin(np.abs(self.x - distance)))
-        return ((self.u_z[self.c] - self.u_z[wet]) / -self.x[wet],
-                (self.u_z[self.c] - self.u_z[dry]) / self.x[dry])
+        """``(wet, dry)`` tilts of the two faces: the chords from the tip to the surface at
+        ``-distance`` and ``+distance`` (linear between nodes), positive when the surface
+        falls away from the tip (the tilts of (C5))."""
+        wet, dry = np.interp([-distance, distance], self.x, self.u_z)
+        return (self.height - wet) / distance, (self.height - dry) / distance
 
     def tension_force(self):
         """The net vertical force of the membrane's tension on the bulk, ``sum_j w_j (T

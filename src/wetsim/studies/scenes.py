@@ -105,7 +105,6 @@ import yaml
 
 from wetsim.cases.case import (
     DFT_MAX_SOFTNESS,
-    MODELS,
     Case,
     case_from_mapping,
     format_value,
@@ -131,6 +130,8 @@ SOLID_KEYS = {"name", "gamma_SV", "gamma_SL", "E", "softness", "h", "h_over_a", 
               "transmission", "horizontal_displacement"}
 WANTS_KEYS = {"outputs", "figures", "model", "accuracy"}
 OUTPUTS = ("angles", "profiles", "ridge")
+#: The models a scene plans with (the continuum ridge is not planned yet).
+SCENE_MODELS = ("analytic", "dft")
 FIGURES = ("angles_vs_softness", "profiles")
 #: A scene's name names its studies (Snakemake wildcards): letters, digits, _ and -.
 NAME = re.compile(r"[A-Za-z0-9_-]+")
@@ -521,7 +522,7 @@ def read_wants(wants, where):
 
     outputs = names("outputs", OUTPUTS, ["angles"])
     figures = names("figures", FIGURES, [])
-    models = names("model", ("auto", *MODELS), "auto")
+    models = names("model", ("auto", *SCENE_MODELS), "auto")
     if "auto" in models:
         if len(models) > 1:
             raise ParameterError(f"{where}.model: auto or a list of models, not both")
