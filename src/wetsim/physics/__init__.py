@@ -3,7 +3,9 @@
 The analytic wedge model, eqs. 3-8 of the paper (``wedge``), and the force balance at
 the corner scale (``corner``); the sharp-kink DFT problems: the liquid on a rigid wedge
 (``rigid_wedge``), on the elastic layer (``elastic``), the liquid lens (``lens``) and
-the finite drop, rigid (``drop``) and on the layer (``elastic_drop``); the pieces they
+the finite drop, rigid (``drop``) and on the layer (``elastic_drop``); the continuum
+ridge without DFT, a membrane of tension on the layer pulled by the line
+(``continuum``); the pieces they
 share: the free interface (``interface``), the capillary stress on the solid
 (``stress``) and its transmission to the solid (``transmission``).  Physics takes
 numbers and a resolution object and returns solutions; it knows no files, figures or
