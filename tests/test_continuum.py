@@ -17,7 +17,12 @@ from scipy.special import sici
 
 from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.cases.resolution import PRESETS
-from wetsim.cases.solver import continuum_pull_angle, solve_case, solver_name
+from wetsim.cases.solver import (
+    MISMATCH_DISTANCES,
+    continuum_pull_angle,
+    solve_case,
+    solver_name,
+)
 from wetsim.kernels.layer import node_weights
 from wetsim.physics import continuum, corner, wedge
 
@@ -37,7 +42,8 @@ def half_space_depths(resolution, softness, tension, theta_L, probe):
     """The solved ridge's depth below its tip at ``probe`` (a), a cubic spline in ln x of
     the dry side's nodes (the profile is smooth there)."""
     x, c = continuum.ridge_nodes(resolution, softness, math.inf, tension)
-    ridge = continuum.solve_ridge(softness, math.inf, tension, tension, theta_L, x, c)
+    ridge = continuum.solve_ridge(softness, math.inf, tension, tension,
+                                  continuum.bulk_force(theta_L, tension, tension), x, c)
     dry = x > 0
     return CubicSpline(np.log(x[dry]), -ridge.profile()[dry])(np.log(probe))
 
@@ -66,7 +72,7 @@ def test_thin_layer_ridge_tends_to_its_closed_form_at_second_order():
     for softness in (1.6e4, 2.56e5):          # h/lambda = 0.158, 0.079
         lam = (softness * tension * h ** 3) ** 0.25
         x, c = continuum.ridge_nodes(DEFAULT, softness, h, tension)
-        ridge = continuum.solve_ridge(softness, h, tension, tension, math.pi / 2, x, c)
+        ridge = continuum.solve_ridge(softness, h, tension, tension, (0.0, 1.0), x, c)
         xi = np.abs(x) / (math.sqrt(2) * lam)
         exact = lam / (2 * math.sqrt(2) * tension) * np.exp(-xi) * (np.cos(xi) - np.sin(xi))
         misses.append(ridge.height / exact[c] - 1)
@@ -80,7 +86,7 @@ def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
     """(C5) on the half-space: near the line (3 a, elastocapillary length 1.5e3-6e3 a) the
     slope ratio is sqrt(Gamma_wet/Gamma_dry), and the two tensions carry the line force."""
     x, c = continuum.ridge_nodes(DEFAULT, 1000.0, math.inf, max(gamma_wet, gamma_dry))
-    ridge = continuum.solve_ridge(1000.0, math.inf, gamma_wet, gamma_dry, math.pi / 2, x, c)
+    ridge = continuum.solve_ridge(1000.0, math.inf, gamma_wet, gamma_dry, (0.0, 1.0), x, c)
     wet, dry = ridge.slopes(3.0)
     assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=3e-3)
     assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
@@ -92,7 +98,8 @@ def test_the_bulk_carries_the_line_force(h_over_a, spread):
     plus the tension's jump, whatever the membrane's shape."""
     theta_L, gamma_wet, gamma_dry = 1.3, 1.7, 0.7
     x, c = continuum.ridge_nodes(DEFAULT, 100.0, h_over_a, gamma_wet)
-    ridge = continuum.solve_ridge(100.0, h_over_a, gamma_wet, gamma_dry, theta_L, x, c,
+    ridge = continuum.solve_ridge(100.0, h_over_a, gamma_wet, gamma_dry,
+                                  continuum.bulk_force(theta_L, gamma_wet, gamma_dry), x, c,
                                   spread=spread)
     w = node_weights(x)
     T = continuum.tension_operator(x, c, gamma_wet, gamma_dry)
@@ -119,7 +126,8 @@ def test_a_spread_force_tilts_the_faces_less_by_the_lorentzians_far_weight():
     load beyond the line, 2 b/(pi x) of it (that part pulls the other face): the slope
     changes by (2/pi)(b/x), relatively, to O(b/x)^2 and O(x/ell)."""
     x, c = continuum.ridge_nodes(DEFAULT, 1000.0, math.inf, 1.0)
-    sharp, spread = (continuum.solve_ridge(1000.0, math.inf, 1.0, 1.0, 1.2, x, c, spread=b)
+    sharp, spread = (continuum.solve_ridge(1000.0, math.inf, 1.0, 1.0,
+                                           continuum.bulk_force(1.2, 1.0, 1.0), x, c, spread=b)
                      for b in (0.0, 1.0))
     for distance in (30.0, 100.0):
         slope_sharp, slope_spread = (np.interp(distance, x, np.gradient(ridge.u_z, x))
@@ -132,7 +140,7 @@ def test_a_spread_force_tilts_the_faces_less_by_the_lorentzians_far_weight():
 def test_a_membrane_without_tension_is_refused(gamma_wet, gamma_dry):
     x, c = continuum.ridge_nodes(DEFAULT, 10.0, math.inf, 1.0)
     with pytest.raises(ValueError, match="tensions must be positive"):
-        continuum.solve_ridge(10.0, math.inf, gamma_wet, gamma_dry, 1.0, x, c)
+        continuum.solve_ridge(10.0, math.inf, gamma_wet, gamma_dry, (0.0, 1.0), x, c)
 
 
 def test_a_continuum_case_carries_its_angles_with_honest_error_bars():
@@ -197,3 +205,22 @@ def test_a_continuum_case_with_bad_input_is_refused_naming_the_key(change, messa
                "line_force": {"liquid_angle": "young"}, **change}
     with pytest.raises(ParameterError, match=re.escape(message)):
         case_from_mapping(mapping)
+
+
+@pytest.mark.parametrize("transmission", ["normal", "vectorial"])
+def test_a_coupled_ridge_is_the_continuum_ridge_away_from_the_line(transmission):
+    """A second method: beyond the DFT's exact near field (50 a) a coupled wedge's stress is
+    the continuum's (docs/theory.md (H3)), so its ridge at softness 1 (h = 30 a, a ridge of
+    about 1 a) is the continuum ridge of its tensions (T8) and net force to the far field
+    of the difference in how the two spread the force near the line: a dipole of a few a,
+    at 50 a a fraction 1e-2 of the height.  Nearer the line they part more."""
+    case = case_from_mapping({
+        "model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+        "resolution": {"preset": "default", "extent": 100.0, "tolerance": 1e-10},
+        "substrate": {"kind": "elastic", "softness": 1.0, "h_over_a": 30.0,
+                      "transmission": transmission}})
+    result = solve_case(case)
+    assert result.status == "converged"
+    near, far = (result.values[f"continuum_mismatch_{d:g}a"] for d in MISMATCH_DISTANCES)
+    assert far < 1e-2 * result.values["ridge_height"]
+    assert near >= far

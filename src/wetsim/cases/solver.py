@@ -61,6 +61,11 @@ BLAS_THREADS = 1
 #: the elastic length Gamma/E of the soft cases (at softness 1e4 the elastic load within
 #: 10 a is 0.002 gamma, and the corner balance (C4)-(C5) gives theta_S to 1e-3 rad).
 CORNER_DISTANCE = 10.0
+#: docs/theory.md section 4.7: a coupled wedge's ridge is compared with the continuum
+#: ridge beyond these distances from the line (a): inside the DFT's exact near field
+#: (NEAR_FIELD_EXTENT, 50 a, where its stress differs from the continuum's by
+#: construction) and from its edge on.
+MISMATCH_DISTANCES = (10.0, 50.0)
 #: The angles at the corner scale, in the order of :func:`wetsim.physics.elastic.contact_angles`.
 CORNER_ANGLES = ("theta_L_at_corner", "theta_S_at_corner", "theta_SL_at_corner",
                  "theta_SV_at_corner")
@@ -159,7 +164,8 @@ def _continuum_ridge(case, resolution, pull):
                                                      case.transmission)
     x, c = continuum.ridge_nodes(resolution, case.softness, case.h_over_a,
                                  max(gamma_wet, gamma_dry))
-    return continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, pull, x, c,
+    return continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry,
+                                 continuum.bulk_force(pull, gamma_wet, gamma_dry), x, c,
                                  spread=case.line_force.spread)
 
 
@@ -450,7 +456,23 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
                   theta_S_at_corner_error=estimates[4][0])
     if math.isfinite(case.h_over_a):
         values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
+    values.update(_continuum_mismatch(case, problem, solution, (float(f_x), float(f_z))))
     return values, _interface_profiles(lv, solid.wet, solid.dry)
+
+
+def _continuum_mismatch(case, problem, solution, force):
+    """``{continuum_mismatch_<d>a: max |u_z - u_z,continuum|}`` over the nodes at least
+    ``d`` (each of :data:`MISMATCH_DISTANCES`) from the line: the coupled wedge's ridge
+    against the continuum ridge (docs/theory.md section 4.7) of its faces' tensions (T8)
+    and its net force ``force``, concentrated, on its own nodes and influence matrix (so in
+    its gauge)."""
+    gamma_wet, gamma_dry = corner.effective_tensions(case.theta_Y, case.gamma_SV,
+                                                     case.transmission)
+    ridge = continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, force,
+                                  problem.x, problem.c, matrix=problem.solid.G)
+    apart = np.abs(solution.u[:, 1] - ridge.u_z)
+    return {f"continuum_mismatch_{distance:g}a": float(apart[np.abs(problem.x) >= distance].max())
+            for distance in MISMATCH_DISTANCES}
 
 
 def _micro_angle(wet, wet_direction, first_direction, resolution):

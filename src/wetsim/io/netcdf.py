@@ -48,7 +48,7 @@ import numpy as np
 import xarray as xr
 
 import wetsim
-from wetsim.cases.solver import solver_name
+from wetsim.cases.solver import MISMATCH_DISTANCES, solver_name
 from wetsim.cases.status import STATUSES
 from wetsim.io.provenance import case_hash, code_hash, provenance
 from wetsim.kernels.jit import numba_environment
@@ -151,6 +151,10 @@ METADATA = {
                                 "(Richardson from 2 and 4 times the spacing)"),
     "max_displacement_gradient": ("1", "largest |du_x/dx|, |du_z/dx| on the surface: linear "
                                   "elasticity assumes it small"),
+    **{f"continuum_mismatch_{d:g}a": (
+        "1", f"dft wedge: largest |u_z - u_z of the continuum ridge| at least {d:g} a from "
+             f"the line, the continuum ridge of the same tensions and net force on the same "
+             f"nodes (docs/theory.md 4.7) / a") for d in MISMATCH_DISTANCES},
     "ridge_height": ("1", "height of the solid at the contact line above the undeformed "
                           "surface / a"),
     "continuation_steps": ("1", "steps of the continuation in softness"),

@@ -143,20 +143,24 @@ def line_load(x, c, force, spread):
     return force * load
 
 
-def solve_ridge(softness, h_over_a, gamma_wet, gamma_dry, theta_L, x, c, spread=0.0):
-    """The continuum ridge (R1)-(R2) on the nodes ``x`` (line at node ``c``): the
-    displacement ``u = softness M (t_load + (0, T u_z))`` with ``M`` the influence
-    matrix (E7) of the layer of thickness ``h_over_a`` (``inf``: the half-space, gauged
-    at the last node), ``T`` :func:`tension_operator` and ``t_load`` the bulk force
-    (:func:`bulk_force`) spread by :func:`line_load`.  One linear solve for ``u_z``, then
-    ``u_x``."""
+def solve_ridge(softness, h_over_a, gamma_wet, gamma_dry, force, x, c, spread=0.0,
+                matrix=None):
+    """The continuum ridge (R1) on the nodes ``x`` (line at node ``c``) under the bulk force
+    ``force = (F_x, F_z)`` (gamma; (R2), :func:`bulk_force`) spread by :func:`line_load`:
+    the displacement ``u = softness M (t_load + (0, T u_z))`` with ``T``
+    :func:`tension_operator` and ``M`` the influence matrix (E7) at unit softness on ``x``,
+    ``matrix`` if given (a coupled solver's own), else the layer's of thickness
+    ``h_over_a`` (``inf``: the half-space, gauged at the last node).  One linear solve for
+    ``u_z``, then ``u_x``."""
     if not (gamma_wet > 0 and gamma_dry > 0):
         raise ValueError(f"the membrane's tensions must be positive, got "
                          f"Gamma_wet = {gamma_wet!r}, Gamma_dry = {gamma_dry!r}")
     n = len(x)
-    M = influence_matrix(x, h_over_a, softness, ref_length=float(x[-1]))
+    if matrix is None:
+        matrix = influence_matrix(x, h_over_a, 1.0, ref_length=float(x[-1]))
+    M = softness * matrix
     M_xx, M_xz, M_zx, M_zz = M[:n, :n], M[:n, n:], M[n:, :n], M[n:, n:]
-    F_x, F_z = bulk_force(theta_L, gamma_wet, gamma_dry)
+    F_x, F_z = force
     t_x, t_z = line_load(x, c, F_x, spread), line_load(x, c, F_z, spread)
     T = tension_operator(x, c, gamma_wet, gamma_dry)
     u_z = np.linalg.solve(np.eye(n) - M_zz @ T, M_zx @ t_x + M_zz @ t_z)
