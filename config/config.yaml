@@ -197,6 +197,7 @@ figures:
   lens_profiles: {studies: [lens]}
   double_transition: {studies: [double_transition]}
   vectorial_soft_end: {studies: [vectorial_soft_end]}
+  ridge_across_scales: {studies: [fig4_dft]}
 
 tables:
   hard_cases: {studies: [hard_cases_wetting, hard_cases_nonwetting]}
@@ -208,6 +209,7 @@ tables:
   drops: {studies: [drops_rigid]}
   double_transition: {studies: [double_transition]}
   vectorial_soft_end: {studies: [vectorial_soft_end]}
+  ridge_across_scales: {studies: [fig4_dft, fig4_half_space]}
 
 # Named targets: snakemake --cores 2 NAME builds a target's studies and every figure and
 # table that reads one of them; default: false keeps them out of the default run.

@@ -26,10 +26,10 @@ def test_every_output_module_has_the_whole_interface_of_its_kind():
 def test_the_outputs_are_the_modules_that_draw_or_tabulate():
     modules = {module.name for module in pkgutil.iter_modules(outputs.__path__)}
     figures, tables = set(outputs.names("figure")), set(outputs.names("table"))
-    assert figures & tables == {"double_transition", "vectorial_soft_end"}
+    assert figures & tables == {"double_transition", "vectorial_soft_end", "ridge_across_scales"}
     assert modules - figures - tables == {"common", "style", "accuracy_cost"}
     assert {name for name in figures if outputs.output(name).READS_CASE_FILES} == {
-        "fig1_profiles", "lens_profiles"}
+        "fig1_profiles", "lens_profiles", "ridge_across_scales"}
     # the registry reads the sources; importing the modules says the same
     for kind, function in outputs.KINDS.items():
         assert outputs.names(kind) == sorted(

@@ -50,12 +50,14 @@ TINY = {
     "figures": {"fig1_profiles": {"studies": ["fig4_dft"]},
                 "fig1c_saturation": {"studies": ["fig4_dft"]},
                 "fig2_liquid_vs_solid_angle": {"studies": ["fig2", "fig4_dft"]},
-                "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]}},
+                "fig4_angles_vs_softness": {"studies": ["fig4", "fig4_dft"]},
+                "ridge_across_scales": {"studies": ["fig4_dft"]}},
     "tables": {"limits": {"studies": ["fig4", "fig4_dft"]},
                "fig2_dft_vs_eq3": {"studies": ["fig2"]},
                "fig4_dft_vs_analytic": {"studies": ["fig4_dft"]},
                "saturation": {"studies": ["fig4_dft"]},
-               "hard_cases": {"studies": ["hard"]}},
+               "hard_cases": {"studies": ["hard"]},
+               "ridge_across_scales": {"studies": ["fig4_dft"]}},
 }
 
 
@@ -145,7 +147,7 @@ def test_case_file_follows_the_contract(workdir):
 
 def test_figures_and_table_are_written(workdir):
     for name in ("fig1_profiles", "fig1c_saturation", "fig2_liquid_vs_solid_angle",
-                 "fig4_angles_vs_softness"):
+                 "fig4_angles_vs_softness", "ridge_across_scales"):
         for suffix in (".pdf", ".png"):
             path = workdir / "results" / "figures" / f"{name}{suffix}"
             assert path.stat().st_size > 10_000
@@ -170,6 +172,11 @@ def test_figures_and_table_are_written(workdir):
     assert float(flat["theta_L_dft"]) == pytest.approx(0.96, abs=5e-3)  # Young, coarse nodes
     wedge_row = next(r for r in rows if float(r["theta_S"]) == 2.5)
     assert float(wedge_row["delta_theta_L"]) < -0.03  # the DFT lies below eq. 3
+    ridges = read_csv(workdir / "results" / "tables" / "ridge_across_scales.csv")
+    assert [float(r["softness"]) for r in ridges] == [0.1, 3.0]
+    for row in ridges:   # beyond 50 a the DFT's stress is the continuum's (docs/theory.md 4.7)
+        assert 0 < float(row["continuum_mismatch_50a"]) <= float(row["continuum_mismatch_10a"])
+        assert float(row["continuum_mismatch_50a_over_height"]) < 1e-2
 
 
 def read_csv(path):

@@ -456,23 +456,24 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
                   theta_S_at_corner_error=estimates[4][0])
     if math.isfinite(case.h_over_a):
         values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
-    values.update(_continuum_mismatch(case, problem, solution, (float(f_x), float(f_z))))
-    return values, _interface_profiles(lv, solid.wet, solid.dry)
+    ridge = _continuum_counterpart(case, problem, (float(f_x), float(f_z)))
+    apart = np.abs(solution.u[:, 1] - ridge.u_z)
+    values.update({f"continuum_mismatch_{distance:g}a":
+                   float(apart[np.abs(problem.x) >= distance].max())
+                   for distance in MISMATCH_DISTANCES})
+    return values, {**_interface_profiles(lv, solid.wet, solid.dry),
+                    "u_z_continuum": ("solid", ridge.u_z)}
 
 
-def _continuum_mismatch(case, problem, solution, force):
-    """``{continuum_mismatch_<d>a: max |u_z - u_z,continuum|}`` over the nodes at least
-    ``d`` (each of :data:`MISMATCH_DISTANCES`) from the line: the coupled wedge's ridge
-    against the continuum ridge (docs/theory.md section 4.7) of its faces' tensions (T8)
-    and its net force ``force``, concentrated, on its own nodes and influence matrix (so in
-    its gauge)."""
+def _continuum_counterpart(case, problem, force):
+    """The continuum ridge (docs/theory.md section 4.7) of a coupled wedge: its faces'
+    tensions (T8), its net force ``force`` concentrated at the line, on its own nodes and
+    influence matrix (so in its gauge).  Its distance to the wedge's ridge beyond each of
+    :data:`MISMATCH_DISTANCES` is the case's ``continuum_mismatch_<d>a``."""
     gamma_wet, gamma_dry = corner.effective_tensions(case.theta_Y, case.gamma_SV,
                                                      case.transmission)
-    ridge = continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, force,
-                                  problem.x, problem.c, matrix=problem.solid.G)
-    apart = np.abs(solution.u[:, 1] - ridge.u_z)
-    return {f"continuum_mismatch_{distance:g}a": float(apart[np.abs(problem.x) >= distance].max())
-            for distance in MISMATCH_DISTANCES}
+    return continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, force,
+                                 problem.x, problem.c, matrix=problem.solid.G)
 
 
 def _micro_angle(wet, wet_direction, first_direction, resolution):

@@ -165,6 +165,8 @@ METADATA = {
     "x_solid": ("1", "material (undeformed) position of the solid surface nodes / a"),
     "u_x": ("1", "horizontal displacement of the solid surface / a"),
     "u_z": ("1", "vertical displacement of the solid surface / a"),
+    "u_z_continuum": ("1", "dft wedge: vertical displacement of the continuum ridge of the same "
+                           "tensions and net force on the same nodes (docs/theory.md 4.7) / a"),
     "t_x": ("1", "horizontal traction on the solid per unit undeformed length / (gamma/a)"),
     "t_z": ("1", "vertical traction on the solid per unit undeformed length / (gamma/a)"),
     "lv_x": ("1", "liquid-vapour interface from the contact line, x / a"),
