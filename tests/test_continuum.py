@@ -92,23 +92,49 @@ def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
     assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
 
 
-@pytest.mark.parametrize("h_over_a, spread", [(300.0, 0.0), (300.0, 1.0), (math.inf, 1.0)])
-def test_the_bulk_carries_the_line_force(h_over_a, spread):
+@pytest.mark.parametrize("h_over_a, spread, exact", [(300.0, 0.0, False), (300.0, 1.0, True),
+                                                     (math.inf, 1.0, False)])
+def test_the_bulk_carries_the_line_force(h_over_a, spread, exact):
     """(R2), (R4): the tractions on the bulk, load and tension, add up to the liquid's pull
     plus the tension's jump, whatever the membrane's shape."""
     theta_L, gamma_wet, gamma_dry = 1.3, 1.7, 0.7
     x, c = continuum.ridge_nodes(DEFAULT, 100.0, h_over_a, gamma_wet)
     ridge = continuum.solve_ridge(100.0, h_over_a, gamma_wet, gamma_dry,
                                   continuum.bulk_force(theta_L, gamma_wet, gamma_dry), x, c,
-                                  spread=spread)
+                                  spread=spread, exact=exact)
     w = node_weights(x)
-    T = continuum.tension_operator(x, c, gamma_wet, gamma_dry)
     F_x, F_z = ridge.force
     assert (F_x, F_z) == pytest.approx((-math.cos(theta_L) + gamma_dry - gamma_wet,
                                         math.sin(theta_L)), abs=1e-15)
-    assert w @ (continuum.line_load(x, c, F_z, spread) + T @ ridge.u_z) == pytest.approx(
-        F_z, abs=1e-10)
-    assert ridge.tension_force() == pytest.approx(0.0, abs=1e-10)
+    t_x, t_z = ridge.membrane.traction(ridge.u_z)
+    assert w @ (continuum.line_load(x, c, F_z, spread) + t_z) == pytest.approx(F_z, abs=1e-10)
+    assert ridge.tension_force() == pytest.approx((0.0, 0.0), abs=1e-10)
+
+
+@pytest.mark.parametrize("gamma_wet, gamma_dry", [(1.0, 1.0), (2.0, 0.7)])
+def test_the_exact_membranes_derivatives_are_its_tractions(gamma_wet, gamma_dry):
+    """(R1a): the exact membrane's Jacobian against central differences of its traction, on
+    a ridge with slopes up to about 2."""
+    x = np.linspace(-20.0, 20.0, 81)
+    membrane = continuum.Membrane(x, 40, gamma_wet, gamma_dry, exact=True)
+    u_z = 30.0 / (1.0 + (x / 8.0) ** 2)
+    step = 1e-6
+    for derivative, component in zip(membrane.derivatives(u_z), range(2)):
+        for j in (10, 40, 55):
+            bump = np.zeros_like(x)
+            bump[j] = step
+            difference = (membrane.traction(u_z + bump)[component]
+                          - membrane.traction(u_z - bump)[component]) / (2 * step)
+            assert np.max(np.abs(derivative[:, j] - difference)) < 1e-6
+
+
+def test_small_slopes_make_the_exact_membrane_linear():
+    """Tilts of 1e-3: the exact membrane's ridge is the linear one to O(tilt^2)."""
+    x, c = continuum.ridge_nodes(DEFAULT, 1.0, 100.0, 1.0)
+    linear, exact = (continuum.solve_ridge(1.0, 100.0, 1.0, 1.0, (0.0, 2e-3), x, c, exact=e)
+                     for e in (False, True))
+    assert exact.iterations >= 1
+    assert np.max(np.abs(exact.u_z - linear.u_z)) < 1e-5 * linear.height
 
 
 def test_young_and_vectorial_tensions_give_their_horizontal_forces():

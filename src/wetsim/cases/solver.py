@@ -200,7 +200,7 @@ def solve_continuum(case):
     gradient = float(max(slopes.max(), np.abs(np.gradient(ridge.u_x, ridge.x)).max()))
     values.update(pull_angle=pull, f_x=ridge.force[0], f_z=ridge.force[1],
                   elastocapillary_length=continuum.elastocapillary_length(
-                      case.softness, max(ridge.gamma_wet, ridge.gamma_dry)),
+                      case.softness, max(ridge.membrane.gamma_wet, ridge.membrane.gamma_dry)),
                   max_displacement_gradient=gradient, measure_distance=case.measure_distance)
     warning = ""
     if gradient > LINEAR_ELASTICITY_LIMIT:
@@ -407,10 +407,17 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                     u_x=("solid", solution.u[:, 0]), u_z=("solid", solution.u[:, 1]),
                     t_x=("solid", traction[:, 0]), t_z=("solid", traction[:, 1]))
     status, reason = _status(solution, coarse[1], case.resolution, branch_reached)
-    warning = ""
+    notes = []
+    if case.drop is None:
+        compared, continuum_profile, note = _continuum_comparison(
+            case, problem, solution, (values["f_x"], values["f_z"]))
+        values.update(compared)
+        profiles.update(continuum_profile)
+        notes += [note] if note else []
     if gradient > LINEAR_ELASTICITY_LIMIT:
-        warning = (f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
-                   f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+        notes.insert(0, f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                        f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+    warning = "; ".join(notes)
     return CaseResult(case, values, converged=status == "converged",
                       residual=solution.residual, iterations=solution.iterations,
                       wall_time=time.perf_counter() - start, resolution=describe,
@@ -456,24 +463,30 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
                   theta_S_at_corner_error=estimates[4][0])
     if math.isfinite(case.h_over_a):
         values["theta_S_at_h"] = contact_angles(problem, solution, case.h_over_a)[1]
-    ridge = _continuum_counterpart(case, problem, (float(f_x), float(f_z)))
-    apart = np.abs(solution.u[:, 1] - ridge.u_z)
-    values.update({f"continuum_mismatch_{distance:g}a":
-                   float(apart[np.abs(problem.x) >= distance].max())
-                   for distance in MISMATCH_DISTANCES})
-    return values, {**_interface_profiles(lv, solid.wet, solid.dry),
-                    "u_z_continuum": ("solid", ridge.u_z)}
+    return values, _interface_profiles(lv, solid.wet, solid.dry)
 
 
-def _continuum_counterpart(case, problem, force):
-    """The continuum ridge (docs/theory.md section 4.7) of a coupled wedge: its faces'
-    tensions (T8), its net force ``force`` concentrated at the line, on its own nodes and
-    influence matrix (so in its gauge).  Its distance to the wedge's ridge beyond each of
-    :data:`MISMATCH_DISTANCES` is the case's ``continuum_mismatch_<d>a``."""
+def _continuum_comparison(case, problem, solution, force):
+    """``(values, profiles, note)``: the continuum ridge (docs/theory.md section 4.7) of a
+    coupled wedge, ``u_z_continuum``, and its distance to the wedge's ridge beyond each of
+    :data:`MISMATCH_DISTANCES`, ``continuum_mismatch_<d>a``.  The continuum ridge has the
+    faces' tensions (T8) on the exact membrane (R1a), whose traction is the coupled
+    solver's continuum stress, and the wedge's net force ``force`` concentrated at the
+    line, on its nodes and influence matrix (so in its gauge).  Where its Newton fails the
+    values are NaN and ``note`` says why."""
     gamma_wet, gamma_dry = corner.effective_tensions(case.theta_Y, case.gamma_SV,
                                                      case.transmission)
-    return continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry, force,
-                                 problem.x, problem.c, matrix=problem.solid.G)
+    names = [f"continuum_mismatch_{distance:g}a" for distance in MISMATCH_DISTANCES]
+    try:
+        ridge = continuum.solve_ridge(case.softness, case.h_over_a, gamma_wet, gamma_dry,
+                                      force, problem.x, problem.c, matrix=problem.solid.G,
+                                      exact=True)
+    except ValueError as error:
+        return dict.fromkeys(names, math.nan), {}, f"no continuum ridge to compare: {error}"
+    apart = np.abs(solution.u[:, 1] - ridge.u_z)
+    values = {name: float(apart[np.abs(problem.x) >= distance].max())
+              for name, distance in zip(names, MISMATCH_DISTANCES)}
+    return values, {"u_z_continuum": ("solid", ridge.u_z)}, ""
 
 
 def _micro_angle(wet, wet_direction, first_direction, resolution):

@@ -54,7 +54,8 @@ def draw(datasets, cases, paths):
                      fontsize=8)
         ax.annotate(rf"$\theta_L$ = {float(case.theta_L.squeeze()):.3f}, "
                     rf"$\theta_S$ = {float(case.theta_S.squeeze()):.3f}"
-                    + ("\noutside linear elasticity" if case.attrs.get("warning") else ""),
+                    + ("\noutside linear elasticity"
+                       if "outside linear elasticity" in case.attrs.get("warning", "") else ""),
                     (0.03, 0.04), xycoords="axes fraction", fontsize=7)
         ax.set_xlabel("x / a")
     axes[0, 0].set_ylabel("z / a")

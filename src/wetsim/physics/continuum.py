@@ -31,6 +31,11 @@ HALF_SPACE_REACH = 1000.0
 REACH = 12.0
 #: Layer: the largest node spacing, in thicknesses h (R6).
 LAYER_SPACING = 0.25
+#: The exact membrane (R1a): Newton stops at this residual, relative to the height (well
+#: above the round-off of the influence matrix times the softness), or gives up after
+#: MAX_NEWTON iterations.
+NEWTON_TOLERANCE = 1e-9
+MAX_NEWTON = 30
 
 
 def line_force(theta_L):
@@ -76,15 +81,16 @@ def ridge_nodes(resolution, softness, h_over_a, tension):
 @dataclass(frozen=True)
 class ContinuumRidge:
     """The surface displacement ``(u_x, u_z)`` (a) at the material nodes ``x`` (a), the
-    line at node ``c``; the membrane's tensions and the bulk force that raised it."""
+    line at node ``c``; the membrane that carries the tensions and the bulk force that
+    raised it; the Newton iterations of an exact membrane (0 for the linear one)."""
 
     x: np.ndarray
     c: int
     u_x: np.ndarray
     u_z: np.ndarray
-    gamma_wet: float
-    gamma_dry: float
+    membrane: "Membrane"
     force: tuple        # (F_x, F_z), the net force on the bulk (R2), gamma
+    iterations: int = 0
 
     @property
     def height(self):
@@ -104,28 +110,58 @@ class ContinuumRidge:
         return (self.height - wet) / distance, (self.height - dry) / distance
 
     def tension_force(self):
-        """The net vertical force of the membrane's tension on the bulk, ``sum_j w_j (T
-        u_z)_j``: zero (R4) by the weak form of the tension; a check of the solve."""
-        return float(node_weights(self.x) @ tension_operator(self.x, self.c, self.gamma_wet,
-                                                              self.gamma_dry) @ self.u_z)
+        """The net force ``(F_x, F_z)`` of the membrane's tension on the bulk, ``sum_j w_j
+        t_j``: zero (R4) by the weak form of the tension; a check of the solve."""
+        return tuple(float(node_weights(self.x) @ t) for t in self.membrane.traction(self.u_z))
 
 
-def tension_operator(x, c, gamma_wet, gamma_dry):
-    """``T`` with ``(T u)_i = d/dx (Gamma du/dx)`` at node ``i`` (R1): the weak form
-    ``-int phi_i' Gamma u' dx`` of each hat ``phi_i`` over its integral ``w_i`` (the
-    traction's lumped nodal value), ``Gamma`` constant on each segment (``Gamma_wet`` left
-    of the line ``x_c``).  Its rows weighted by ``w`` sum to zero: the tension passes no
-    net force to the bulk."""
-    n = len(x)
-    per_segment = np.where(np.arange(n - 1) < c, gamma_wet, gamma_dry) / np.diff(x)
-    w = node_weights(x)
-    T = np.zeros((n, n))
-    rows = np.arange(n - 1)
-    T[rows, rows] -= per_segment
-    T[rows, rows + 1] += per_segment
-    T[rows + 1, rows + 1] -= per_segment
-    T[rows + 1, rows] += per_segment
-    return T / w[:, None]
+class Membrane:
+    """The solid's surface as a membrane of tension ``Gamma_wet`` (x < 0) and
+    ``Gamma_dry`` on the nodes ``x`` (line at node ``c``), and the traction it passes to
+    the bulk (R1): per hat ``phi_i`` the weak form ``-int phi_i' Gamma e dx`` over its
+    integral ``w_i``, ``e`` the segment's direction less the flat one.  ``exact``: ``e =
+    (cos phi - 1, sin phi)`` of the segment's inclination ``phi`` (R1a), the traction of
+    the coupled solver's continuum stress (T1); otherwise its small-slope form ``(0,
+    u_z')``.  Summed with the weights ``w`` every traction vanishes: the tension passes no
+    net force (R4)."""
+
+    def __init__(self, x, c, gamma_wet, gamma_dry, exact=False):
+        if not (gamma_wet > 0 and gamma_dry > 0):
+            raise ValueError(f"the membrane's tensions must be positive, got "
+                             f"Gamma_wet = {gamma_wet!r}, Gamma_dry = {gamma_dry!r}")
+        self.x, self.c, self.exact = x, c, exact
+        self.gamma_wet, self.gamma_dry = gamma_wet, gamma_dry
+        n = len(x)
+        self.gamma = np.where(np.arange(n - 1) < c, gamma_wet, gamma_dry)
+        steps = np.diff(x)
+        segments = np.arange(n - 1)
+        self.grad = np.zeros((n - 1, n))              # segment slopes from nodal heights
+        self.grad[segments, segments] = -1.0 / steps
+        self.grad[segments, segments + 1] = 1.0 / steps
+        w = node_weights(x)
+        self.div = np.zeros((n, n - 1))               # hat loads from segment fluxes
+        self.div[segments, segments] = 1.0
+        self.div[segments + 1, segments] = -1.0
+        self.div /= w[:, None]
+        self.linear = self.div @ (self.gamma[:, None] * self.grad)   # T of (R1)
+
+    def traction(self, u_z):
+        """``(t_x, t_z)`` (gamma/a) at the nodes for the heights ``u_z``."""
+        if not self.exact:
+            return np.zeros(len(u_z)), self.linear @ u_z
+        slope = self.grad @ u_z
+        secant = np.sqrt(1.0 + slope ** 2)
+        return (self.div @ (self.gamma * (1.0 / secant - 1.0)),
+                self.div @ (self.gamma * slope / secant))
+
+    def derivatives(self, u_z):
+        """``(dt_x/du_z, dt_z/du_z)`` of :meth:`traction`."""
+        if not self.exact:
+            return np.zeros_like(self.linear), self.linear
+        slope = self.grad @ u_z
+        cubed = (1.0 + slope ** 2) ** 1.5
+        return (self.div @ ((-self.gamma * slope / cubed)[:, None] * self.grad),
+                self.div @ ((self.gamma / cubed)[:, None] * self.grad))
 
 
 def line_load(x, c, force, spread):
@@ -144,25 +180,36 @@ def line_load(x, c, force, spread):
 
 
 def solve_ridge(softness, h_over_a, gamma_wet, gamma_dry, force, x, c, spread=0.0,
-                matrix=None):
+                matrix=None, exact=False):
     """The continuum ridge (R1) on the nodes ``x`` (line at node ``c``) under the bulk force
     ``force = (F_x, F_z)`` (gamma; (R2), :func:`bulk_force`) spread by :func:`line_load`:
-    the displacement ``u = softness M (t_load + (0, T u_z))`` with ``T``
-    :func:`tension_operator` and ``M`` the influence matrix (E7) at unit softness on ``x``,
-    ``matrix`` if given (a coupled solver's own), else the layer's of thickness
-    ``h_over_a`` (``inf``: the half-space, gauged at the last node).  One linear solve for
-    ``u_z``, then ``u_x``."""
-    if not (gamma_wet > 0 and gamma_dry > 0):
-        raise ValueError(f"the membrane's tensions must be positive, got "
-                         f"Gamma_wet = {gamma_wet!r}, Gamma_dry = {gamma_dry!r}")
+    ``u = softness M (t_load + t_membrane(u_z))`` with the :class:`Membrane`'s traction and
+    ``M`` the influence matrix (E7) at unit softness on ``x``, ``matrix`` if given (a
+    coupled solver's own), else the layer's of thickness ``h_over_a`` (``inf``: the
+    half-space, gauged at the last node).  The linear membrane takes one linear solve for
+    ``u_z``; the ``exact`` one (R1a) Newton's method from it, to ``NEWTON_TOLERANCE`` of
+    the height (a ValueError if it does not get there).  Then ``u_x``."""
+    membrane = Membrane(x, c, gamma_wet, gamma_dry, exact)
     n = len(x)
     if matrix is None:
         matrix = influence_matrix(x, h_over_a, 1.0, ref_length=float(x[-1]))
     M = softness * matrix
     M_xx, M_xz, M_zx, M_zz = M[:n, :n], M[:n, n:], M[n:, :n], M[n:, n:]
     F_x, F_z = force
-    t_x, t_z = line_load(x, c, F_x, spread), line_load(x, c, F_z, spread)
-    T = tension_operator(x, c, gamma_wet, gamma_dry)
-    u_z = np.linalg.solve(np.eye(n) - M_zz @ T, M_zx @ t_x + M_zz @ t_z)
-    u_x = M_xx @ t_x + M_xz @ (t_z + T @ u_z)
-    return ContinuumRidge(x, c, u_x, u_z, gamma_wet, gamma_dry, (F_x, F_z))
+    load_x, load_z = line_load(x, c, F_x, spread), line_load(x, c, F_z, spread)
+    u_z = np.linalg.solve(np.eye(n) - M_zz @ membrane.linear, M_zx @ load_x + M_zz @ load_z)
+    iterations = 0
+    while exact:
+        t_x, t_z = membrane.traction(u_z)
+        residual = u_z - M_zx @ (load_x + t_x) - M_zz @ (load_z + t_z)
+        if np.max(np.abs(residual)) <= NEWTON_TOLERANCE * max(1.0, np.max(np.abs(u_z))):
+            break
+        if iterations == MAX_NEWTON:
+            raise ValueError(f"the exact membrane's Newton did not converge in {MAX_NEWTON} "
+                             f"iterations (residual {np.max(np.abs(residual)):.3g} a)")
+        d_x, d_z = membrane.derivatives(u_z)
+        u_z = u_z - np.linalg.solve(np.eye(n) - M_zx @ d_x - M_zz @ d_z, residual)
+        iterations += 1
+    t_x, t_z = membrane.traction(u_z)
+    u_x = M_xx @ (load_x + t_x) + M_xz @ (load_z + t_z)
+    return ContinuumRidge(x, c, u_x, u_z, membrane, (F_x, F_z), iterations)
