@@ -20,7 +20,12 @@ Contract of a case file (later solvers extend it, never break it):
   dimensions and are not part of the study dataset: the three interfaces
   as polylines from the contact line (``lv_x, lv_z`` on ``lv``, ``wet_x,
   wet_z`` on ``wet``, ``dry_x, dry_z`` on ``dry``) and, on an elastic
-  solid, ``x_solid``, ``u_x``, ``u_z``, ``t_x``, ``t_z`` on ``solid``;
+  solid, ``x_solid``, ``u_x``, ``u_z``, ``t_x``, ``t_z`` on ``solid``; a coupled wedge
+  adds the continuum ridge of its tensions and net force ``u_z_continuum`` on ``solid``
+  and its distance to it, ``continuum_mismatch_10a`` and ``_50a`` (docs/theory.md 4.7);
+* a continuum case (``model`` continuum) has the faces' tilts and the angles on chords
+  of ``measure_distance``, the ridge height with their Richardson estimates, the pull's
+  angle ``pull_angle``, the bulk force, and ``x_solid``, ``u_x``, ``u_z`` on ``solid``;
 * global attributes: ``Conventions``, ``source`` (with the wetsim version),
   ``history``, ``case`` (the case's identity as JSON), ``resolution``,
   ``status``, ``reason`` (empty when converged), ``warning`` (e.g. outside
