@@ -124,7 +124,7 @@ METADATA = {
     "theta_L_error": ("rad", "estimated discretisation error of theta_L (Richardson from "
                       "2 and 4 times the spacing)"),
     "theta_L_order": ("1", "order of convergence of theta_L that its error estimate uses "
-                      "(observed, kept in [0.5, 2])"),
+                      "(observed, kept in [1, 2])"),
     "theta_S_error": ("rad", "estimated discretisation error of theta_S (Richardson from "
                       "2 and 4 times the spacing)"),
     "ridge_height_error": ("1", "estimated discretisation error of the ridge height / a "
