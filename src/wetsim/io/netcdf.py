@@ -53,7 +53,7 @@ import numpy as np
 import xarray as xr
 
 import wetsim
-from wetsim.cases.solver import MISMATCH_DISTANCES, solver_name
+from wetsim.cases.solver import DFT_ORDER, MIN_ORDER, MISMATCH_DISTANCES, solver_name
 from wetsim.cases.status import STATUSES
 from wetsim.io.provenance import case_hash, code_hash, provenance
 from wetsim.kernels.jit import numba_environment
@@ -124,7 +124,7 @@ METADATA = {
     "theta_L_error": ("rad", "estimated discretisation error of theta_L (Richardson from "
                       "2 and 4 times the spacing)"),
     "theta_L_order": ("1", "order of convergence of theta_L that its error estimate uses "
-                      "(observed, kept in [1, 2])"),
+                      f"(observed, kept in [{MIN_ORDER:g}, {DFT_ORDER:g}])"),
     "theta_S_error": ("rad", "estimated discretisation error of theta_S (Richardson from "
                       "2 and 4 times the spacing)"),
     "ridge_height_error": ("1", "estimated discretisation error of the ridge height / a "
