@@ -9,7 +9,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 import wetsim.outputs
 from wetsim.cases.solver import solve_case, solver_name
-from wetsim.io.netcdf import write_case
+from wetsim.io.case_file import write_case
 from wetsim.io.provenance import code_hash, source_hash
 from wetsim.cases.case import ParameterError, case_from_mapping
 from wetsim.studies.scenes import load_scene

@@ -4,7 +4,7 @@ import sys
 from wetsim.cases import solver
 from wetsim.cases.case import case_from_mapping
 from wetsim.cli.main import StepPrinter
-from wetsim.io import netcdf
+from wetsim.io import case_file
 from wetsim.kernels.jit import set_threads
 
 # line-buffered: the continuation steps reach the log as they happen
@@ -13,5 +13,5 @@ set_threads(snakemake.threads)  # noqa: F821
 case = case_from_mapping(snakemake.params.case)  # noqa: F821
 result = solver.solve_case(case, time_limit=snakemake.resources.time_limit,  # noqa: F821
                            progress=StepPrinter(sys.stderr))
-netcdf.write_case(result, snakemake.output[0])  # noqa: F821
+case_file.write_case(result, snakemake.output[0])  # noqa: F821
 print(result.summary())
