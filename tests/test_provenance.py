@@ -177,14 +177,15 @@ def package_copy(tmp_path):
 
 
 @pytest.mark.parametrize("module, changed", [
-    ("wetsim.kernels.layer", {"dft_elastic", "dft_elastic_drop"}),
+    ("wetsim.kernels.layer", {"dft_elastic", "dft_elastic_drop", "continuum"}),
     ("wetsim.physics.interface", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
                                   "dft_elastic_drop"}),
     ("wetsim.numerics.assembly", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
                                   "dft_elastic_drop"}),
     ("wetsim.physics.lens", {"dft_lens"}),
     ("wetsim.physics.drop", {"dft_drop", "dft_elastic_drop"}),
-    ("wetsim.physics.wedge", {"analytic", "dft_lens"}),
+    ("wetsim.physics.wedge", {"analytic", "dft_lens", "continuum", "dft_elastic"}),
+    ("wetsim.physics.continuum", {"continuum", "dft_elastic"}),
     ("wetsim.cases.solver", set(SOLVERS)),
     ("wetsim.outputs.common", set()),
     ("wetsim.studies.scenes", set()),

@@ -14,10 +14,11 @@ Reads the case files of its studies for the figure (the profiles) and their data
 the table and both captions.
 """
 
+import re
+
 import matplotlib.pyplot as plt
 import numpy as np
 
-from wetsim.cases.solver import MISMATCH_DISTANCES
 from wetsim.outputs import style
 from wetsim.outputs.common import (
     caption_text,
@@ -31,12 +32,25 @@ from wetsim.outputs.common import (
 )
 
 READS_CASE_FILES = True
-MISMATCHES = tuple(f"continuum_mismatch_{d:g}a" for d in MISMATCH_DISTANCES)
-COLUMNS = ("transmission", "theta_Y", "gamma_SV", "h_over_a", "softness", "converged",
-           "ridge_height", *MISMATCHES, *(f"{name}_over_height" for name in MISMATCHES),
-           "max_displacement_gradient")
 #: The figure's distances from the line, a.
 WINDOW = (1.0, 1e4)
+#: A case's distance to the continuum ridge beyond ``d`` a (wetsim.cases.solver's
+#: MISMATCH_DISTANCES, read from the variables' names so that no solver code is imported).
+MISMATCH = re.compile(r"continuum_mismatch_([0-9.]+)a")
+
+
+def mismatches(datasets):
+    """``[(distance, variable), ...]``, nearest first: the distances to the continuum ridge
+    that the datasets hold."""
+    found = {(float(match.group(1)), name) for ds in datasets for name in ds.data_vars
+             if (match := MISMATCH.fullmatch(name))}
+    return sorted(found)
+
+
+def near_field_edge(datasets):
+    """The farthest distance of :func:`mismatches` (a), NaN if none is recorded."""
+    found = mismatches(datasets)
+    return found[-1][0] if found else np.nan
 
 
 def _drawn_cases(cases):
@@ -71,7 +85,7 @@ def draw(datasets, cases, paths):
                            color=shade, lw=1.2, label=f"{side} face")
         for ax in column:
             ax.set_xscale("log")
-            ax.axvline(MISMATCH_DISTANCES[-1], color="0.7", lw=0.8, ls=":")
+            ax.axvline(near_field_edge(datasets), color="0.7", lw=0.8, ls=":")
         column[1].set_yscale("log")
         s, h = float(case.softness.values[0]), float(case.h_over_a.values[0])
         column[0].set_title(f"{case.transmission.values[0]} transmission, "
@@ -86,6 +100,10 @@ def draw(datasets, cases, paths):
 
 def table(datasets):
     """One row per coupled wedge case: its ridge and its distances to the continuum's."""
+    names = [name for _, name in mismatches(datasets)]
+    columns = ("transmission", "theta_Y", "gamma_SV", "h_over_a", "softness", "converged",
+               "ridge_height", *names, *(f"{name}_over_height" for name in names),
+               "max_displacement_gradient")
     rows = []
     for ds in datasets:
         for selection, series in elastic_series(ds.sel(model=["dft"])):
@@ -93,7 +111,7 @@ def table(datasets):
                 case = series.isel(softness=i)
                 height = float(case.ridge_height)
                 mismatch = {name: float(case[name]) if name in case else np.nan
-                            for name in MISMATCHES}
+                            for name in names}
                 rows.append(dict(
                     transmission=str(selection["transmission"]),
                     theta_Y=float(selection["theta_Y"]), gamma_SV=float(selection["gamma_SV"]),
@@ -102,13 +120,18 @@ def table(datasets):
                     **{f"{name}_over_height": value / abs(height)
                        for name, value in mismatch.items()},
                     max_displacement_gradient=float(case.max_displacement_gradient)))
-    return COLUMNS, rows
+    return columns, rows
 
 
-def mismatch_sentence(rows):
-    """The largest distance beyond 50 a over the ridge's height, per transmission."""
+def mismatch_sentence(table):
+    """The largest distance beyond the farthest window over the ridge's height, per
+    transmission."""
+    columns, rows = table
+    far = next((c for c in reversed(columns) if c.endswith("_over_height")), None)
+    if far is None:
+        return "No distance to the continuum ridge is recorded."
+    distance = MISMATCH.fullmatch(far.removesuffix("_over_height")).group(1)
     parts = []
-    far = f"{MISMATCHES[-1]}_over_height"
     for transmission in sorted({row["transmission"] for row in rows}):
         mine = [row for row in rows if row["transmission"] == transmission
                 and row["converged"] == 1 and np.isfinite(row[far])]
@@ -116,7 +139,7 @@ def mismatch_sentence(rows):
             worst = max(mine, key=lambda row: row[far])
             parts.append(f"with {transmission} transmission the DFT ridge lies within "
                          f"{number(worst[far])} of its height from the continuum ridge beyond "
-                         f"{MISMATCH_DISTANCES[-1]:g} a (the worst case, softness "
+                         f"{distance} a (the worst case, softness "
                          f"{number(worst['softness'])}, h/a {number(worst['h_over_a'])}; "
                          f"largest |du/dx| {number(worst['max_displacement_gradient'])})")
     if not parts:
@@ -134,11 +157,11 @@ def figure_caption(datasets):
         "tensions (T8) on the same layer under the same net force, concentrated at the line, "
         "on the same nodes; for each transmission the converged case of the largest softness, "
         "from a to 1e4 a on both faces, and below their difference over the ridge's height. "
-        f"The dotted line is {MISMATCH_DISTANCES[-1]:g} a, the edge of the DFT's exact near "
+        f"The dotted line is {near_field_edge(datasets):g} a, the edge of the DFT's exact near "
         "field, inside which the two stresses differ by construction. "
         + from_studies(datasets),
         converged_sentence(outcomes(dft), "coupled DFT case"),
-        mismatch_sentence(table(datasets)[1])])
+        mismatch_sentence(table(datasets))])
 
 
 def table_caption(table, studies):
@@ -147,6 +170,12 @@ def table_caption(table, studies):
         "One row per coupled DFT wedge case of " + study_names(studies) + ": its ridge "
         "height and the largest distance between its surface and the continuum ridge of the "
         "same tensions and net force (docs/theory.md section 4.7) beyond "
-        + " and ".join(f"{d:g} a" for d in MISMATCH_DISTANCES)
+        + " and ".join(f"{d:g} a" for d, _ in mismatches_of(table))
         + " of the line, in a and over the ridge's height, beside the largest |du/dx|.",
-        mismatch_sentence(table[1])])
+        mismatch_sentence(table)])
+
+
+def mismatches_of(table):
+    """The ``(distance, variable)`` pairs of a table's columns."""
+    return [(float(match.group(1)), column) for column in table[0]
+            if (match := MISMATCH.fullmatch(column))]
