@@ -224,6 +224,7 @@ def test_the_soft_limits_pull_balances_neumanns_triangle():
     ({"gamma_SV": 0.7, "line_force": {"liquid_angle": "neumann"}},
      "case.line_force.liquid_angle = neumann"),
     ({"model": "dft"}, "only a continuum case (model: continuum) takes a line force"),
+    ({"gamma_SV": 0.3}, "gamma_SL = gamma_SV - cos(theta_Y) = -0.273"),   # no wet tension
 ])
 def test_a_continuum_case_with_bad_input_is_refused_naming_the_key(change, message):
     mapping = {"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
