@@ -6,11 +6,11 @@ sin theta_L)`` of its liquid-vapour interface at the angle ``theta_L`` to the un
 surface (the liquid on x < 0), concentrated on the line or spread over a Lorentzian of
 half-width ``spread`` (a).  The solid's surface is a membrane of tension ``Gamma_wet``
 (x < 0) and ``Gamma_dry`` (T8); the tension's jump at the line is the horizontal force
-the surface passes to the bulk beside the liquid's (R2).  Linear theory throughout: the
-surface's height ``u_z`` and slopes are small, its curvature is ``u_z''`` and the
-tension's traction is ``d/dx (Gamma du_z/dx)`` (R1), which the elastic solid answers
-through the same influence matrix (E7) as the coupled DFT solver's
-(:mod:`wetsim.kernels.layer`).
+the surface passes to the bulk beside the liquid's (R2).  The solid is linear-elastic and
+answers the tractions through the same influence matrix (E7) as the coupled DFT solver's
+(:mod:`wetsim.kernels.layer`).  The membrane (:class:`Membrane`) is linear in its
+slopes, its traction ``d/dx (Gamma du_z/dx)`` (R1, the theory experiments fit), or keeps
+their inclination (R1a), the coupled solver's continuum stress, solved by Newton.
 
 Units: lengths in a, tensions and forces in gamma, softness gamma/(E a); the results
 hold on any scale through the elastocapillary length ``3 softness Gamma / 2`` (R3).
@@ -23,8 +23,8 @@ import numpy as np
 
 from wetsim.kernels.layer import influence_matrix, node_weights
 
-#: Half-space: the nodes reach this many elastocapillary lengths (R6); the profile below
-#: the tip is then independent of the reach to 1e-7 of the tip's depth.
+#: Half-space: the nodes reach this many elastocapillary lengths (R6); ten times more moves
+#: the profile below the tip by a few 1e-7 of its depth.
 HALF_SPACE_REACH = 1000.0
 #: Layer: the nodes reach this many decay lengths of the ridge (R6), where the layer's
 #: response has fallen to exp(-0.74 REACH).
