@@ -219,6 +219,18 @@ def test_angles_in_the_soft_limit_run_the_closed_form():
     assert entry.case.model == "analytic" and not decision(entry, "dft").on
 
 
+def test_vectorial_angles_near_eq8s_soft_limit_run_the_dft_for_it_is_not_the_models():
+    """Within the target of the soft limit the closed form is exact with normal transmission
+    (Neumann's law), not with vectorial: eq. 8's soft limit is not the model's (docs/theory.md
+    4.4), so a vectorial point at softness 1e4 (4e-5 rad from eq. 8's limit) runs the dft."""
+    normal = only_entry(dimensionless(1e5, ["angles"]))
+    mapping = dimensionless(1e4, ["angles"])
+    mapping["solid"]["transmission"] = "vectorial"
+    vectorial = only_entry(mapping)
+    assert normal.case.model == "analytic" and vectorial.case.model == "dft"
+    assert "not the vectorial model's" in decision(vectorial, "dft").reason
+
+
 def test_angles_between_the_limits_and_profiles_run_the_dft():
     assert only_entry(dimensionless(1.0, ["angles"])).case.model == "dft"
     assert only_entry(dimensionless(1.0, ["profiles"])).case.model == "dft"

@@ -61,9 +61,11 @@ Decisions, per point (each is printed with its reason by ``wetsim plan``):
 * **horizontal displacement** (dft, elastic) only when the scene asks.
 * **dft**: a requested model is used as given.  With ``model: auto``:
   profiles or the ridge are wanted -> dft (the closed form has no profile);
-  only angles, on a rigid solid or within the target of the soft limit
-  (closed form at softness inf: Neumann's law for normal transmission) ->
-  the closed form, exact there; only angles in between -> dft, because
+  only angles, on a rigid solid or, with normal transmission, within the target of the
+  soft limit (closed form at softness inf: Neumann's law) -> the closed form, exact
+  there (eq. 8, the vectorial closed form's soft limit, is not the vectorial model's:
+  docs/theory.md 4.4, so a vectorial point there is dft); only angles in between -> dft,
+  because
   there the closed form rests on the closure eq. 4 (k = 3/(2 pi)), an
   approximation that no resolution refines.  Beyond the dft model's
   softness (``DFT_MAX_SOFTNESS``) the closed form gives the angles and no
@@ -656,10 +658,16 @@ def model_decisions(scene, point, elastic):
                                       "only angles, on a rigid solid: the closed form (eq. 3; "
                                       "Young's law on a flat solid) is exact"))]
     gap = angle_change(point, point.softness, math.inf)
-    if gap < scene.target_error:
+    if gap < scene.target_error and point.transmission == "normal":
         return [("analytic", Decision(
             "dft", False, f"only angles, within {gap:.2g} rad of the soft limit (below the target "
-                          f"{scene.target_error:g} rad): the closed form is exact there"))]
+                          f"{scene.target_error:g} rad): the closed form is exact there "
+                          "(Neumann's law)"))]
+    if gap < scene.target_error:
+        return [("dft", Decision(
+            "dft", True, f"only angles, within {gap:.2g} rad of eq. 8's soft limit, which is not "
+                         "the vectorial model's (its liquid angle is 0.02-0.17 rad too large at "
+                         "both scales, docs/theory.md 4.4): the dft computes them"))]
     return [("dft", Decision(
         "dft", True, "only angles, between the rigid and the soft limits: there the closed form "
                      "rests on the closure eq. 4 (k = 3/(2 pi)), an approximation no resolution "
