@@ -53,6 +53,7 @@ COLUMNS = ("label", "kind", "theta_Y", "substrate_angle", "softness", "h_over_a"
            "status", "theta_L", "theta_S", "ridge_height",
            "reference_theta_L", "reference_theta_S", "reference_ridge_height",
            "error_theta_L", "error_theta_S", "error_ridge_height", "knob_error_theta_L",
+           "order_theta_L", "order_theta_S", "order_ridge_height",
            "theta_L_error", "theta_S_error", "estimate_over_error_theta_L",
            "estimate_over_error_theta_S", "n_nodes", "seconds", "job_seconds", "max_rss_MB",
            "pareto", *KNOBS)
@@ -82,13 +83,15 @@ def accuracy_table(rungs, cases, costs):
                   for r in mine}
         default = next(r["case_id"] for r in mine if r["knob"] == "preset"
                        and r["value"] == "default")
-        knob_refs = {}
+        knob_refs, knob_orders = {}, {}
         for knob in dict.fromkeys(r["knob"] for r in mine if r["knob"] != "preset"):
             ladder = [r for r in mine if r["knob"] == knob
                       and math.isfinite(values[r["case_id"]]["theta_L"])]
             steps = [ladder_step(knob, r["value"]) for r in ladder]
-            knob_refs[knob] = {q: extrapolate(steps, [values[r["case_id"]][q] for r in ladder])[0]
-                               for q in ESTIMATES}
+            limits = {q: extrapolate(steps, [values[r["case_id"]][q] for r in ladder])
+                      for q in ESTIMATES}
+            knob_refs[knob] = {q: limit for q, (limit, _) in limits.items()}
+            knob_orders[knob] = {q: order for q, (_, order) in limits.items()}
         reference = {q: case_reference({k: refs[q] for k, refs in knob_refs.items()},
                                        values[default][q]) for q in ESTIMATES}
         first = cases[mine[0]["case_id"]]
@@ -111,6 +114,8 @@ def accuracy_table(rungs, cases, costs):
                 **{f"error_{q}": errors[q] for q in ESTIMATES},
                 knob_error_theta_L=(abs(v["theta_L"] - knob_refs[r["knob"]]["theta_L"])
                                     if r["knob"] in knob_refs else math.nan),
+                **{f"order_{q}": knob_orders.get(r["knob"], {}).get(q, math.nan)
+                   for q in ESTIMATES},
                 **{f"{q}_error": estimates[q] for q in estimates},
                 **{f"estimate_over_error_{q}": _ratio(estimates[q], errors[q])
                    for q in estimates},
@@ -224,6 +229,11 @@ def draw_ladders(table, paths):
                             fontsize=7)
             if row["status"] != "converged":
                 ax.plot(row["seconds"], ax.get_ylim()[0], "x", color="0.5")
+        refinement = next((row for row in mine if row["knob"] == "refinement"), None)
+        if refinement is not None:
+            ax.annotate(r"order of $\theta_L$ under refinement: "
+                        + _order_text(refinement["order_theta_L"]),
+                        (0.03, 0.03), xycoords="axes fraction", fontsize=6)
         ax.set_xscale("log")
         ax.set_yscale("log")
         for axis in (ax.xaxis, ax.yaxis):
@@ -238,6 +248,27 @@ def draw_ladders(table, paths):
     fig.suptitle("What accuracy costs in time: each resolution knob's ladder (others at default)",
                  fontsize=9)
     style.save(fig, paths)
+
+
+def _order_text(order):
+    """An observed order, or what a ladder whose changes differ in sign has instead."""
+    return number(order) if math.isfinite(order) else "none (changes of either sign)"
+
+
+def orders_sentence(rows):
+    """The observed order of theta_L, theta_S and the ridge under refinement, per
+    representative case of an elastic solid (rows of :func:`accuracy_table`)."""
+    parts = []
+    for label in dict.fromkeys(r["label"] for r in rows):
+        row = next((r for r in rows if r["label"] == label and r["knob"] == "refinement"),
+                   None)
+        if row is not None and row["kind"] in ("normal", "vectorial"):
+            parts.append(f"{label} " + ", ".join(_order_text(row[f"order_{q}"])
+                                                  for q in ESTIMATES))
+    if not parts:
+        return ""
+    return ("Observed order under refinement (the last three rungs) of theta_L, theta_S "
+            "and the ridge height: " + sentence(parts))
 
 
 def accuracy_sentence(rows):
@@ -262,7 +293,8 @@ def accuracy_sentence(rows):
     within = sum(1 / 3 <= ratio <= 3 for ratio in ratios)
     sentences.append(f"The Richardson estimate theta_L_error is within a factor 3 of the error "
                      f"on {within} of {len(ratios)} rungs.")
-    return " ".join(sentences)
+    sentences.append(orders_sentence(rows))
+    return " ".join(part for part in sentences if part)
 
 
 def presets_sentence(rows):
