@@ -408,10 +408,14 @@ def coupled_main(argv=None):
     load_before = list(os.getloadavg())
     busy_before = cpu_busy_fraction()
     problems, states, solution = _coupled_states(resolution)
-    z = states["converged (normal, softness 10)"]
+    normal = problems["normal"]
     results = {}
     for transmission, problem in problems.items():
-        agreement = _coupled_agreement(problem, states)
+        # the vectorial solid has nodes of its own (docs/theory.md (M3f)): the states there
+        own = states if problem is normal else {name: problem.sampled(normal, state)
+                                                 for name, state in states.items()}
+        z = own["converged (normal, softness 10)"]
+        agreement = _coupled_agreement(problem, own)
         worst = max(agreement.values())
         if not worst <= COUPLED_AGREEMENT_TOL:
             raise AssertionError(f"{transmission}: numpy reference and numba residual differ by "

@@ -31,11 +31,16 @@ HALF_SPACE_REACH = 1000.0
 REACH = 12.0
 #: Layer: the largest node spacing, in thicknesses h (R6).
 LAYER_SPACING = 0.25
-#: The exact membrane (R1a): Newton stops at this residual, relative to the height (well
-#: above the round-off of the influence matrix times the softness), or gives up after
-#: MAX_NEWTON iterations.
+#: The exact membrane (R1a): Newton, its steps halved while they do not lower the
+#: residual, stops at this residual relative to the height (well above the round-off of
+#: the influence matrix times the softness), or gives up after MAX_NEWTON iterations.
 NEWTON_TOLERANCE = 1e-9
-MAX_NEWTON = 30
+MAX_NEWTON = 50
+#: Halvings of a Newton step that does not lower the residual; where none does, a residual
+#: below ROUND_OFF_FLOOR of the height is the floor of round-off (the softness times the
+#: influence matrix times the tractions of nodes 1e-6 a apart), and is accepted.
+MAX_HALVINGS = 30
+ROUND_OFF_FLOOR = 1e-6
 
 
 def line_force(theta_L):
@@ -198,17 +203,32 @@ def solve_ridge(softness, h_over_a, gamma_wet, gamma_dry, force, x, c, spread=0.
     F_x, F_z = force
     load_x, load_z = line_load(x, c, F_x, spread), line_load(x, c, F_z, spread)
     u_z = np.linalg.solve(np.eye(n) - M_zz @ membrane.linear, M_zx @ load_x + M_zz @ load_z)
+    def residual_of(u):
+        t_x, t_z = membrane.traction(u)
+        return u - M_zx @ (load_x + t_x) - M_zz @ (load_z + t_z)
+
     iterations = 0
+    residual = residual_of(u_z) if exact else None
     while exact:
-        t_x, t_z = membrane.traction(u_z)
-        residual = u_z - M_zx @ (load_x + t_x) - M_zz @ (load_z + t_z)
-        if np.max(np.abs(residual)) <= NEWTON_TOLERANCE * max(1.0, np.max(np.abs(u_z))):
+        size = np.max(np.abs(residual))
+        if size <= NEWTON_TOLERANCE * max(1.0, np.max(np.abs(u_z))):
             break
         if iterations == MAX_NEWTON:
             raise ValueError(f"the exact membrane's Newton did not converge in {MAX_NEWTON} "
-                             f"iterations (residual {np.max(np.abs(residual)):.3g} a)")
+                             f"iterations (residual {size:.3g} a)")
         d_x, d_z = membrane.derivatives(u_z)
-        u_z = u_z - np.linalg.solve(np.eye(n) - M_zx @ d_x - M_zz @ d_z, residual)
+        step = np.linalg.solve(np.eye(n) - M_zx @ d_x - M_zz @ d_z, residual)
+        for _ in range(MAX_HALVINGS):   # backtracking: the full step first, halved while it
+            trial = u_z - step          # does not lower the residual
+            trial_residual = residual_of(trial)
+            if np.max(np.abs(trial_residual)) < size:
+                break
+            step = 0.5 * step
+        else:                           # no step lowers it: the round-off floor, if small
+            if size <= ROUND_OFF_FLOOR * max(1.0, np.max(np.abs(u_z))):
+                break
+            raise ValueError(f"the exact membrane's Newton stalls at the residual {size:.3g} a")
+        u_z, residual = trial, trial_residual
         iterations += 1
     t_x, t_z = membrane.traction(u_z)
     u_x = M_xx @ (load_x + t_x) + M_xz @ (load_z + t_z)
