@@ -191,11 +191,11 @@ def solve_continuum(case):
                  for resolution in (case.resolution.refined(0.5), coarser)]
     names = ("theta_L", "theta_S", "theta_SL", "theta_SV", "ridge_height")
     values = dict(zip(names, _continuum_angles(ridge, pull, case.measure_distance)))
-    for name, coarse, coarsest in zip(names, *estimates):
-        if name in ("theta_L", "theta_S", "ridge_height"):
-            values[f"{name}_error"], order = _richardson_error(values[name], coarse, coarsest)
-            if name == "theta_L":
-                values["theta_L_order"] = order
+    coarse, coarsest = (dict(zip(names, estimate)) for estimate in estimates)
+    errors = {name: _richardson_error(values[name], coarse[name], coarsest[name])
+              for name in ("theta_L", "theta_S", "ridge_height")}
+    values.update({f"{name}_error": error for name, (error, _) in errors.items()},
+                  theta_L_order=errors["theta_L"][1])
     slopes = np.abs(np.gradient(ridge.u_z, ridge.x))
     gradient = float(max(slopes.max(), np.abs(np.gradient(ridge.u_x, ridge.x)).max()))
     values.update(pull_angle=pull, f_x=ridge.force[0], f_z=ridge.force[1],
