@@ -268,6 +268,25 @@ def test_a_coupled_ridge_is_the_continuum_ridge_away_from_the_line(transmission)
         assert abs(f_x) < 1e-3 and abs(f_z / math.sin(case.theta_Y) - 1) < 4e-3
 
 
+@pytest.mark.parametrize("theta_Y, gamma_SV", [(0.96, 1.0), (math.pi - 0.1, 0.2)])
+def test_a_soft_half_space_carries_the_whole_line_force(theta_Y, gamma_SV):
+    """Conservation and a second method on the half-space at softness 1e4, where the ridge
+    spreads over the elastocapillary length 3 softness Gamma / 2 (1.5e4 a): the bulk carries
+    the liquid's pull, f_z = sin(theta_Y) to the wedge's line-force error at the fast preset
+    (docs/theory.md 4.6), and the ridge beyond 50 a is the continuum ridge of that force to
+    1e-2 of its height.  Both fail when the solid stops at the gauge's 10 interface extents
+    (2e4 a, about one elastocapillary length), where the membrane's slope passes a third of
+    the pull out of the solid (docs/theory.md section 5.1)."""
+    case = case_from_mapping({
+        "model": "dft", "theta_Y": theta_Y, "gamma_SV": gamma_SV, "resolution": "fast",
+        "substrate": {"kind": "elastic", "softness": 1e4, "h_over_a": math.inf}})
+    result = solve_case(case)
+    assert result.status == "converged"
+    assert abs(result.values["f_x"]) < 1e-3
+    assert result.values["f_z"] == pytest.approx(math.sin(theta_Y), rel=1e-2)
+    assert result.values["continuum_mismatch_50a"] < 1e-2 * result.values["ridge_height"]
+
+
 def test_a_membrane_belongs_to_the_continuum_and_an_exact_one_names_its_case():
     base = {"model": "continuum", "theta_Y": 0.96, "gamma_SV": 1.0,
             "substrate": {"kind": "elastic", "softness": 30.0}}

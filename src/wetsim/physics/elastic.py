@@ -61,6 +61,8 @@ from wetsim.kernels.layer import influence_matrix
 from wetsim.kernels.potentials import beta as liquid_solid_ratio
 from wetsim.numerics import geometry
 from wetsim.numerics.assembly import Domain, InterfaceSystem
+from wetsim.physics.continuum import HALF_SPACE_REACH, elastocapillary_length
+from wetsim.physics.corner import effective_tensions
 from wetsim.physics.interface import (
     FLAT_BOUNDARY_POTENTIAL,
     FreeInterface,
@@ -286,6 +288,18 @@ class ElasticSolid:
         return float(np.max(np.abs(np.diff(u, axis=0)) / np.diff(self.x)[:, None]))
 
 
+def solid_reach(extent, h_over_a, softness, tensions):
+    """Distance from the line of the solid's last node (a): the resolution's solid
+    ``extent`` on a layer; on the half-space at least ``HALF_SPACE_REACH`` elastocapillary
+    lengths of the larger of the faces' ``tensions`` (T8), as the continuum ridge's (R6).
+    The membrane's vertical pull at its last node, ``Gamma sin(phi)``, leaves the solid
+    (docs/theory.md section 5.1); out there its slope, and so the load it takes from the
+    line, is below 1e-3 of the line's.  The half-space's gauge stays at ``extent``."""
+    if math.isfinite(h_over_a):
+        return extent
+    return max(extent, HALF_SPACE_REACH * elastocapillary_length(softness, max(tensions)))
+
+
 def influence(x, h_over_a, extent):
     """The layer's influence matrix at unit softness on the nodes ``x`` (E7)."""
     return influence_matrix(x, h_over_a, 1.0, ref_length=extent)
@@ -416,16 +430,19 @@ class ElasticProblem:
     def wedge(cls, theta_Y, gamma_SV, softness, h_over_a, resolution, transmission="normal",
               horizontal_displacement=False, along=None):
         """The semi-infinite wedge: solid nodes graded from the line on both sides out to
-        the resolution's solid extent (:meth:`wetsim.cases.resolution.Resolution.solid_extent`),
+        the resolution's solid extent (:meth:`wetsim.cases.resolution.Resolution.solid_extent`,
+        the half-space's gauge; on the half-space further, :func:`solid_reach`),
         the free interface of :class:`WedgeLiquid`.  ``along``: the nodes follow the rule
         along this deformed surface (:meth:`surface_arclengths` of a solution, docs/theory.md
         (M3e)) instead of the material coordinate."""
         dft_extent = resolution.dft_extent
         extent = resolution.solid_extent(h_over_a)
+        reach = solid_reach(extent, h_over_a, softness,
+                            effective_tensions(theta_Y, gamma_SV, transmission))
         nodes = (replace(resolution,
                          spacing_at_line=VECTORIAL_SOLID_SPACING * resolution.spacing_at_line)
                  if transmission == "vectorial" else resolution)
-        wet, dry = (nodes.solid_arclengths(extent, dft_extent, softness,
+        wet, dry = (nodes.solid_arclengths(reach, dft_extent, softness,
                                            along=along and along[face])
                     for face in ("wet", "dry"))
         # the contact line is node c, at x = 0

@@ -16,8 +16,9 @@ import numpy as np
 from wetsim.kernels.layer import node_weights
 from wetsim.numerics import geometry
 from wetsim.numerics.assembly import Domain, InterfaceSystem, Piece
+from wetsim.physics.corner import effective_tensions
 from wetsim.physics.drop import DropProblem, DropSolution
-from wetsim.physics.elastic import ElasticProblem, ElasticSolid
+from wetsim.physics.elastic import ElasticProblem, ElasticSolid, solid_reach
 
 #: The elastic solid under a drop: the DFT stress within at least FORCE_WINDOW of each
 #: line, on nodes at the resolution's spacing at the line out to SOLID_CORE, with the
@@ -107,11 +108,13 @@ def elastic_drop(theta_Y, gamma_SV, half_width, softness, h_over_a, resolution, 
     this deformed surface (docs/theory.md (M3e), as for the wedge)."""
     drop = DropProblem(theta_Y, gamma_SV, half_width, resolution)
     extent = resolution.solid_extent(h_over_a, load_width=half_width)
+    reach = solid_reach(extent, h_over_a, softness,
+                        effective_tensions(theta_Y, gamma_SV, "normal"))
     dft_extent = max(resolution.dft_extent, FORCE_WINDOW)
     core = max(resolution.core, SOLID_CORE)
     wet, dry = (resolution.solid_arclengths(end, dft_extent, softness, core,
                                             along=along and along[face])
-                for face, end in (("wet", half_width), ("dry", extent)))
+                for face, end in (("wet", half_width), ("dry", reach)))
     solid = ElasticSolid(np.concatenate([-wet[::-1], dry[1:]]), len(wet) - 1, theta_Y,
                          gamma_SV, h_over_a, extent, resolution, dft_extent, deficit=True,
                          symmetric=True)
