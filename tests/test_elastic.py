@@ -456,7 +456,7 @@ def test_parity(h):
     x = log_mesh()
     assert np.array_equal(x, -x[::-1])
     t = gauss(x, 0.0, 3.0) + 0.3 * gauss(np.abs(x), 6.0, 1.0)
-    m = el.influence_matrix(x, h)
+    m = el.influence_matrix(x, h, x_eval=x)    # every row integrated (no mirror)
     ux, uz = el.displacement(x, 0 * t, t, h, matrix=m)
     tol = 1e-13 * np.abs(uz).max()
     assert np.abs(uz - uz[::-1]).max() < tol
@@ -465,6 +465,19 @@ def test_parity(h):
     tol = 1e-13 * np.abs(ux).max()
     assert np.abs(ux - ux[::-1]).max() < tol
     assert np.abs(uz + uz[::-1]).max() < tol
+
+
+@pytest.mark.parametrize("h", [10.0, el.HALF_SPACE])
+def test_symmetric_nodes_mirror_half_the_rows(h):
+    """On nodes symmetric about the line the matrix integrates the rows from the middle on
+    and mirrors the rest: the same matrix, to round-off, as every row integrated."""
+    x = log_mesh()
+    mirrored = el.influence_matrix(x, h, ref_length=100.0)
+    direct = el.influence_matrix(x, h, ref_length=100.0, x_eval=x)
+    assert np.abs(mirrored - direct).max() < 1e-14 * np.abs(direct).max()
+    shifted = x + 1e-3                     # not symmetric: every row integrated
+    assert np.array_equal(el.influence_matrix(shifted, h, ref_length=100.0),
+                          el.influence_matrix(shifted, h, ref_length=100.0, x_eval=shifted))
 
 
 def test_product_integration_converges_for_a_concentrated_load():
@@ -498,7 +511,7 @@ def test_softness_gauge_and_targets():
     n = x.size
     m1 = el.influence_matrix(x, 100.0)
     assert np.allclose(el.influence_matrix(x, 100.0, softness=2.5), 2.5 * m1, rtol=1e-15, atol=0)
-    assert np.array_equal(el.influence_matrix(x, 100.0, x_eval=x), m1)
+    assert np.allclose(el.influence_matrix(x, 100.0, x_eval=x), m1, rtol=0, atol=1e-14)
     # half-space gauge: changing ref_length is a rigid translation (3/2pi) ln(L'/L) F
     t = gauss(x, 1.0, 2.0)
     f = el.node_weights(x) @ t

@@ -617,7 +617,9 @@ def influence_matrix(x_nodes, h_over_a, softness=1.0, *, ref_length=1.0, x_eval=
     ``[u_x; u_z] = M @ [t_x; t_z]`` (u in a at the targets, t in gamma/a at
     the nodes), i.e. blocks ``[[xx, xz], [zx, zz]]``, scaled by
     ``softness = gamma/(E a)``.  ``h_over_a = HALF_SPACE`` uses the gauge
-    ``ref_length`` (see module docstring).
+    ``ref_length`` (see module docstring).  Nodes symmetric about the middle one (and no
+    ``x_eval``): only the rows from the middle on are integrated, the others are their
+    mirror images (:func:`_mirrored`).
     """
     h = _check_h(h_over_a)
     xn = np.ascontiguousarray(np.asarray(x_nodes, dtype=float))
@@ -629,10 +631,26 @@ def influence_matrix(x_nodes, h_over_a, softness=1.0, *, ref_length=1.0, x_eval=
     half = math.isinf(h)
     if half and not ref_length > 0:
         raise ValueError("ref_length must be positive")
-    m = _assemble(xt, xn, 1.0 if half else h, half, math.log(ref_length), coef, ext, gt, gw)
+    args = (1.0 if half else h, half, math.log(ref_length), coef, ext, gt, gw)
+    if x_eval is None and xn.size % 2 == 1 and np.array_equal(xn, -xn[::-1]):
+        m = _mirrored(_assemble(xn[xn.size // 2:], xn, *args))
+    else:
+        m = _assemble(xt, xn, *args)
     if softness != 1.0:
         m *= softness
     return m
+
+
+def _mirrored(upper):
+    """The influence matrix on nodes symmetric about the middle one, ``x_{N-1-i} = -x_i``,
+    from its rows at the middle node and beyond, ``upper`` (2 (N+1)/2, 2 N): the mirror
+    takes target ``i`` to ``N-1-i`` and hat ``j`` to ``N-1-j``, under which ``G_xx``,
+    ``G_zz`` are even and ``G_xz``, ``G_zx`` odd (module docstring)."""
+    m, n = upper.shape[0] // 2, upper.shape[1] // 2
+    blocks = upper.reshape(2, m, 2, n)
+    sign = np.array([[1.0, -1.0], [-1.0, 1.0]])[:, None, :, None]
+    lower = sign * blocks[:, :0:-1, :, ::-1]
+    return np.concatenate([lower, blocks], axis=1).reshape(2 * n, 2 * n)
 
 
 def displacement(x_nodes, t_x, t_z, h_over_a, softness=1.0, *, ref_length=1.0,
