@@ -241,6 +241,62 @@ def test_a_requested_model_that_cannot_give_an_output_is_refused_by_name():
         load_scene(scene(solid__E="inf", wants__model="continuum")).plan()
 
 
+def test_a_drops_apparent_angle_runs_the_dft_drop_on_its_scale():
+    """The apparent angle is the drop's, on its scale R: the dft drop within its measured
+    half-widths (the continuum drop misses it by more than the targets there), the
+    continuum drop with a warning beyond them; the tip's angles, when wanted too, come from
+    the single line's case beside it.  Lengths in units: R = 5 um is 1e4 a."""
+    mapping = scene(liquid__half_width=["5 um", "0.4 mm"],
+                    wants__outputs=["angles", "apparent_angle"])
+    plan = load_scene(mapping, "t").plan()
+    drops = {entry.case.half_width: entry for entry in plan.entries if entry.case.drop}
+    assert sorted(drops) == [1e4, 8e5]
+    assert drops[1e4].case.model == "dft" and drops[1e4].case.substrate.kind == "elastic"
+    assert "5e-4 to 3.3e-2 rad" in decision(drops[1e4], "drop").reason
+    far = drops[8e5]
+    assert far.case.model == "continuum" and far.case.membrane == "exact"
+    assert far.case.line_force.liquid_angle == "tip"
+    assert any("closure" in warning for warning in far.warnings)
+    lines = [entry for entry in plan.entries if not entry.case.drop]
+    assert [entry.case.model for entry in lines] == ["dft", "dft"]     # the tip, per point
+    assert len(plan.cases()) == 3                  # the two points share the line's case
+    assert sorted(plan.studies()) == ["t_continuum_elastic_drop", "t_dft_elastic",
+                                      "t_dft_elastic_drop"]
+    assert "R/a = 1e+04, gamma/(E R) = 4.27" in " ".join(plan.text().split())
+    rigid = load_scene(scene(solid__E="inf", liquid__half_width="0.4 mm",
+                             wants__outputs=["apparent_angle"]), "t").plan()
+    (entry,) = rigid.entries
+    assert entry.case.model == "dft" and entry.case.substrate.kind == "rigid"
+    assert entry.case.half_width == 8e5 and "Young's to O(a/R)" in decision(entry, "drop").reason
+
+
+def test_a_swept_drop_draws_its_apparent_angle_against_the_softness():
+    mapping = scene(solid__E=["3 kPa", "300 kPa"], liquid__half_width="5 um",
+                    wants__outputs=["apparent_angle"])
+    plan = load_scene(mapping, "t").plan()
+    assert all(entry.case.drop for entry in plan.entries)      # no line's case is wanted
+    assert plan.figure_names() == ("apparent_angle",)
+    assert plan.figures() == {"apparent_angle": ["t_dft_elastic_drop"]}
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"wants__outputs": ["apparent_angle"]},
+     r"apparent_angle needs the drop's half-width, liquid\.half_width"),
+    ({"liquid__half_width": "5 um"}, r"liquid\.half_width: a drop's half-width serves the output"),
+    ({"liquid__half_width": "1 mm", "wants__outputs": ["apparent_angle"]},
+     r"liquid\.half_width = '1 mm': R/a = 2e\+06 is outside the allowed range \[5, 1e\+06\]"),
+    ({"liquid__half_width": "5 um", "solid__transmission": "vectorial",
+      "wants__outputs": ["apparent_angle"]}, r"a drop on an elastic solid takes normal"),
+    ({"liquid__half_width": "5 um", "solid__E": "inf", "solid__theta_S": "150 deg",
+      "wants__outputs": ["apparent_angle"]}, r"a drop sits on a flat solid"),
+    ({"liquid__half_width": "5 um", "wants__model": "analytic",
+      "wants__outputs": ["apparent_angle"]}, r"wants\.model = analytic: the apparent angle needs"),
+])
+def test_a_drop_without_what_it_needs_is_refused_naming_the_key(changes, message):
+    with pytest.raises(ParameterError, match=message):
+        load_scene(scene(**changes), "t")
+
+
 def test_the_gel_is_elastic_on_a_finite_layer_and_needs_the_dft():
     entry = only_entry(GEL)
     assert decision(entry, "elasticity").on

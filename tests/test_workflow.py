@@ -415,6 +415,30 @@ def test_a_scene_wanting_the_gels_ridge_draws_it_in_micrometres(tmp_path):
     assert (folder / "ridge.png").stat().st_size > 0
 
 
+def test_a_scene_wanting_a_wide_drops_apparent_angle_draws_it(tmp_path):
+    """Drops 0.4 mm wide on the gel at two moduli: beyond the dft drop's measured half-widths
+    the continuum drop (in Snakemake's process), its apparent angle in the scene's table
+    with its error, drawn against the softness; stiffer, nearer Young's (75 deg)."""
+    work = copy_pipeline(tmp_path)
+    scene = yaml.safe_load(
+        (work / "config" / "scenes" / "glycerol_on_silicone_gel.yaml").read_text())
+    scene["solid"].update(E=["3 kPa", "30 kPa"], h="10 um")
+    scene["liquid"]["half_width"] = "0.2 mm"
+    scene["wants"]["outputs"] = ["apparent_angle"]
+    (work / "config" / "scenes" / "drop.yaml").write_text(yaml.safe_dump(scene))
+    proc = snakemake(work, "--config", "scene=config/scenes/drop.yaml")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    folder = work / "results" / "scenes" / "drop"
+    rows = read_csv(folder / "cases.csv")
+    assert [row["model"] for row in rows] == ["continuum"] * 2
+    assert all(row["status"] == "converged" and float(row["half_width"]) == 4e5 for row in rows)
+    soft, stiff = sorted(rows, key=lambda row: -float(row["softness"]))
+    young = math.radians(75)
+    assert abs(float(stiff["theta_macro"]) - young) < abs(float(soft["theta_macro"]) - young)
+    assert all(0 < float(row["theta_macro_error"]) < 1e-3 for row in rows)
+    assert (folder / "apparent_angle.png").stat().st_size > 0
+
+
 def test_an_unphysical_scene_stops_the_run_naming_the_key(tmp_path):
     work = copy_pipeline(tmp_path)
     scene = yaml.safe_load((work / "config" / "scenes" / "water_on_glass.yaml").read_text())

@@ -146,6 +146,7 @@ SCENE_FIGURE_OUTPUTS = {
     "angles_vs_softness": "fig4_angles_vs_softness",
     "profiles": "fig1_profiles",
     "ridge": "ridge_profiles",
+    "apparent_angle": "double_transition",
 }
 
 

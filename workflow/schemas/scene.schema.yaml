@@ -63,6 +63,8 @@ properties:
       name: {type: string, description: "the liquid's name (e.g. glycerol)"}
       gamma: {$ref: "#/$defs/swept", description: "liquid-vapour tension (e.g. '64 mN/m')"}
       theta_Y: {$ref: "#/$defs/swept", description: "Young's angle: '75 deg', or a number in rad"}
+      half_width: {$ref: "#/$defs/swept", description: "a 2-D drop's half-width R (e.g. '50 um'), for the output apparent_angle"}
+      half_width_over_a: {$ref: "#/$defs/swept", description: "R/a, instead of half_width"}
   solid:
     type: object
     description: "the solid: gamma_SV or gamma_SL, E or softness, h or h_over_a (not both of a pair)"
@@ -94,15 +96,15 @@ properties:
     additionalProperties: false
     properties:
       outputs:
-        description: "angles | corner_angles | profiles (the tip, scales a to 10 a) | ridge (scale gamma/E) (default angles)"
+        description: "angles | corner_angles | profiles (the tip, scales a to 10 a) | ridge (scale gamma/E) | apparent_angle (a drop's, scale R) (default angles)"
         oneOf:
-          - {enum: [angles, corner_angles, profiles, ridge]}
-          - {type: array, minItems: 1, items: {enum: [angles, corner_angles, profiles, ridge]}}
+          - {enum: [angles, corner_angles, profiles, ridge, apparent_angle]}
+          - {type: array, minItems: 1, items: {enum: [angles, corner_angles, profiles, ridge, apparent_angle]}}
       figures:
-        description: "angles_vs_softness | profiles | ridge (default: from the outputs and the sweeps)"
+        description: "angles_vs_softness | profiles | ridge | apparent_angle (default: from the outputs and the sweeps)"
         oneOf:
-          - {enum: [angles_vs_softness, profiles, ridge]}
-          - {type: array, minItems: 1, items: {enum: [angles_vs_softness, profiles, ridge]}}
+          - {enum: [angles_vs_softness, profiles, ridge, apparent_angle]}
+          - {type: array, minItems: 1, items: {enum: [angles_vs_softness, profiles, ridge, apparent_angle]}}
       model:
         description: "auto (default) | analytic | dft | continuum | a list of them"
         oneOf:

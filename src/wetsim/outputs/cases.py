@@ -29,11 +29,15 @@ from wetsim.outputs.common import (
 )
 from wetsim.physics import wedge
 
-COLUMNS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h_over_a", "status",
-           "converged", "residual", "iterations", "continuation_steps", "continuation_folds",
-           "wall_time", "theta_L", "theta_S", "limit", "delta_theta_L", "delta_theta_S",
-           "theta_L_at_corner", "theta_S_at_corner", "ridge_height", "ridge_height_error",
+COLUMNS = ("model", "transmission", "theta_Y", "gamma_SV", "softness", "h_over_a", "half_width",
+           "status", "converged", "residual", "iterations", "continuation_steps",
+           "continuation_folds", "wall_time", "theta_L", "theta_S", "limit", "delta_theta_L",
+           "delta_theta_S", "theta_L_at_corner", "theta_S_at_corner", "ridge_height",
+           "ridge_height_error", "theta_macro", "theta_macro_error",
            "max_displacement_gradient", "outside_linear_elasticity")
+#: Values a case may lack (its model or geometry has none): NaN in its row.
+OPTIONAL = ("continuation_steps", "continuation_folds", "theta_L_at_corner", "theta_S_at_corner",
+            "ridge_height", "ridge_height_error", "theta_macro", "theta_macro_error")
 
 
 def table(datasets):
@@ -45,12 +49,16 @@ def table(datasets):
             case = ds.isel(dict(zip(ds.converged.dims, index)))
             coords = {d: case[d].values.item() for d in ("model", "transmission", "theta_Y",
                                                          "gamma_SV", "softness", "h_over_a")}
+            coords["half_width"] = (float(case.half_width) if "half_width" in case.coords
+                                    else math.inf)   # inf: a single contact line
             theta_L, theta_S = float(case.theta_L), float(case.theta_S)
             limit, expected = "", (math.nan, math.nan)
             half_space = math.isinf(coords["h_over_a"]) or coords["model"] == "analytic"
-            if coords["softness"] <= 1e-3:
+            line = math.isinf(coords["half_width"])     # a drop's angles have no limit here
+            if line and coords["softness"] <= 1e-3:
                 limit, expected = "Young", (coords["theta_Y"], math.pi)
-            elif coords["softness"] >= 1e3 and coords["transmission"] == "normal" and half_space:
+            elif (line and coords["softness"] >= 1e3 and coords["transmission"] == "normal"
+                  and half_space):
                 limit = "Neumann"
                 expected = wedge.neumann_angles(coords["theta_Y"], coords["gamma_SV"])
             gradient = (float(case.max_displacement_gradient)
@@ -58,9 +66,7 @@ def table(datasets):
             rows.append(dict(
                 **coords, status=str(status[index]), converged=int(case.converged),
                 residual=float(case.residual), iterations=int(case.iterations),
-                **{key: (float(case[key]) if key in case else math.nan)
-                   for key in ("continuation_steps", "continuation_folds", "theta_L_at_corner",
-                               "theta_S_at_corner", "ridge_height", "ridge_height_error")},
+                **{key: (float(case[key]) if key in case else math.nan) for key in OPTIONAL},
                 wall_time=float(case.wall_time), theta_L=theta_L, theta_S=theta_S, limit=limit,
                 delta_theta_L=theta_L - expected[0], delta_theta_S=theta_S - expected[1],
                 max_displacement_gradient=gradient,
@@ -95,5 +101,7 @@ def table_caption(table, studies):
         f"cost, its angles and their distance to the exact limit where one applies (Young at "
         f"softness up to 1e-3; Neumann for normal transmission on a half-space from softness "
         f"1e3), the angles at the corner scale (the faces' chords 5-10 a from the line) and "
-        f"the ridge's height (a) with its error estimate where the model has them.",
+        f"the ridge's height (a) with its error estimate, and a drop's apparent angle "
+        f"(``theta_macro``, rad; ``half_width`` R/a, inf for a single line) with its error "
+        f"estimate, where the model has them.",
         outcomes_sentence(table[1])])

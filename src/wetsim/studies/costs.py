@@ -19,6 +19,10 @@ ANALYTIC_SECONDS = 1e-3
 #: The continuum ridge: three solves (the case and its two error estimates) of a few
 #: hundred nodes, each one linear solve and, for the exact membrane, some Newton steps.
 CONTINUUM_SECONDS = 1.0
+#: A DFT drop (two lines and the cap) against the wedge of its solid at the same preset:
+#: 5-24 times at the default preset, softness 0-1e4, R = 1e2-1e5 a (studies
+#: double_transition and drops_rigid of the default study, 2026-12-21).
+DROP_COST_FACTOR = 10.0
 
 
 def preset_seconds(kind, preset):
@@ -46,11 +50,15 @@ def expected_seconds(case, preset="default"):
     if case.model == "analytic":
         return ANALYTIC_SECONDS, "analytic closed form"
     if case.model == "continuum":
-        return CONTINUUM_SECONDS, "continuum ridge: three solves of a few hundred nodes"
+        return CONTINUUM_SECONDS, "continuum ridge: three solves of a few hundred nodes" + (
+            ", a drop's pull by Brent's method" if case.drop is not None else "")
     preset = ALIASES.get(preset, preset)
     kind = case.kind
     points = preset_seconds(kind, preset)
     basis = f"measured {kind} cases at the {preset} preset (wetsim/data/accuracy_cost.csv)"
+    factor, drop = ((DROP_COST_FACTOR, f", times {DROP_COST_FACTOR:g} for a drop")
+                    if case.drop is not None else (1.0, ""))
     if kind == "rigid":
-        return sum(t for _, t in points) / len(points), basis
-    return _interpolate(points, case.softness), basis + ", interpolated in softness"
+        return factor * sum(t for _, t in points) / len(points), basis + drop
+    return (factor * _interpolate(points, case.softness),
+            basis + ", interpolated in softness" + drop)

@@ -9,6 +9,8 @@ wants::
     liquid:
       gamma: 64 mN/m            # liquid-vapour tension (the unit of tensions)
       theta_Y: 75 deg           # Young's angle (a plain number: rad)
+      # half_width: 50 um       # a 2-D drop's half-width R (or half_width_over_a), for
+                                # the output apparent_angle
     solid:
       gamma_SV: 45 mN/m         # or gamma_SL; a plain number is in units of gamma
       E: 3 kPa                  # Young's modulus, inf = rigid; or softness: gamma/(E a)
@@ -20,7 +22,9 @@ wants::
     wants:
       outputs: [angles, ridge]  # angles | corner_angles | profiles (the tip, scales a to 10 a)
                                 # | ridge (the elastic scale gamma/E)
-      figures: [profiles]       # angles_vs_softness | profiles | ridge (default: from outputs)
+                                # | apparent_angle (a drop's, on its scale R)
+      figures: [profiles]       # angles_vs_softness | profiles | ridge | apparent_angle
+                                # (default: from outputs)
       model: auto               # auto | analytic | dft | continuum | a list of them
       accuracy: default         # fast | default | accurate: target error 3e-3, 1e-3, 3e-4 rad
 
@@ -80,6 +84,14 @@ Decisions, per point (each is printed with its reason by ``wetsim plan``):
   (measured, docs/findings.md); with vectorial transmission the liquid's pull is set at
   the tip's nose (theory 4.4), so the ridge is the dft's (the continuum beyond the dft's
   range, with a warning); a rigid solid has no ridge (a warning; its angles are computed).
+* **dft drop** for the apparent angle of a drop of half-width R (``liquid.half_width``,
+  docs/theory.md 4.6): the cap's angle to the undeformed surface moves from Young's once
+  gamma/(E R) nears 1, and the continuum drop (R8), whose pull comes from the tips'
+  balance (R7), lies 5e-4 to 3.3e-2 rad from the dft drop's at R = 1e2-1e5 a (study
+  double_transition), beyond every target; so the dft drop computes it up to
+  ``DROP_DFT_HALF_WIDTH`` (the largest measured), on a rigid solid at any R (Young's
+  angle to O(a/R), no elasticity), and beyond that the continuum drop with a warning.
+  A drop takes normal transmission on a flat solid; other scenes are refused.
 
 Warnings say where a case is outside what the model can claim, and what is
 done: strains above 1 at the line (measured max |du/dx| ~ 0.25 softness up
@@ -124,6 +136,7 @@ from wetsim.cases.case import (
 from wetsim.cases.resolution import HALF_SPACE_EXTENT, PRESET_TARGETS, PRESETS, SOLID_EXTENT_IN_H
 from wetsim.cases.units import KINDS, quantity, radians, ratio, show, show_length
 from wetsim.cases.validation import (
+    RANGES,
     ParameterError,
     check_choice,
     check_keys,
@@ -137,7 +150,7 @@ __all__ = ["Decision", "Plan", "PlannedCase", "Point", "Scene", "combined_text",
            "merge_plans", "scene_figures", "scene_from_mapping", "scene_studies"]
 
 SCENE_KEYS = {"description", "reference", "liquid", "solid", "a", "wants"}
-LIQUID_KEYS = {"name", "gamma", "theta_Y"}
+LIQUID_KEYS = {"name", "gamma", "theta_Y", "half_width", "half_width_over_a"}
 SOLID_KEYS = {"name", "gamma_SV", "gamma_SL", "E", "softness", "h", "h_over_a", "theta_S",
               "transmission", "horizontal_displacement"}
 WANTS_KEYS = {"outputs", "figures", "model", "accuracy"}
@@ -149,13 +162,16 @@ OUTPUT_SCALES = {
                      "measurement resolves",
     "profiles": "the tip: the liquid-vapour interface and the solid near the line, in a",
     "ridge": "the elastic scale gamma/E: the solid's ridge, in micrometres on a real gel",
+    "apparent_angle": "the drop's scale R: the apparent angle of its cap (the arc through "
+                      "both contact lines, to the undeformed surface), which leaves Young's "
+                      "as gamma/(E R) nears 1 (docs/theory.md 4.6)",
 }
 OUTPUTS = tuple(OUTPUT_SCALES)
 #: The outputs of the tip's scales, a and the corner's few a.
 TIP_OUTPUTS = ("angles", "corner_angles", "profiles")
 #: The models a scene plans with.
 SCENE_MODELS = ("analytic", "dft", "continuum")
-FIGURES = ("angles_vs_softness", "profiles", "ridge")
+FIGURES = ("angles_vs_softness", "profiles", "ridge", "apparent_angle")
 #: The continuum gives the ridge (normal transmission) from this softness gamma/(E a) on:
 #: the ridge is then wider than 100 a, and its DFT ridge lies within a few 1e-3 of its
 #: height from the exact membrane pulled at Young's angle (docs/findings.md).
@@ -163,6 +179,10 @@ RIDGE_CONTINUUM_SOFTNESS = 100.0
 #: The continuum case: the membrane that matches the coupled solver's continuum stress, the
 #: liquid's pull at Young's angle (normal transmission passes no horizontal force).
 RIDGE_CONTINUUM = {"line_force": {"liquid_angle": "young"}, "membrane": "exact"}
+#: The dft drop gives the apparent angle up to this half-width (a), the largest of the
+#: measured study double_transition (5-225 s a drop at the default preset, softness <= 1e4);
+#: on a rigid solid at any half-width.
+DROP_DFT_HALF_WIDTH = 1e5
 #: A scene's name names its studies (Snakemake wildcards): letters, digits, _ and -.
 NAME = re.compile(r"[A-Za-z0-9_-]+")
 
@@ -328,6 +348,7 @@ class Point:
     theta_S: float          # rigid wedge angle (pi = flat)
     transmission: str
     elastocapillary_length: object = None   # gamma/E as a pint length, when the scene has units
+    half_width: float = math.inf            # a drop's half-width R/a; inf: one contact line
 
     @property
     def gamma_SL(self):
@@ -340,9 +361,13 @@ class Point:
 
     def numbers(self):
         """The derived dimensionless numbers."""
-        return {"softness": self.softness, "h_over_a": self.h_over_a,
-                "gamma_SV": self.gamma_SV, "gamma_SL": self.gamma_SL,
-                "gamma_over_Eh": self.gamma_over_Eh}
+        numbers = {"softness": self.softness, "h_over_a": self.h_over_a,
+                   "gamma_SV": self.gamma_SV, "gamma_SL": self.gamma_SL,
+                   "gamma_over_Eh": self.gamma_over_Eh}
+        if math.isfinite(self.half_width):
+            numbers.update(half_width=self.half_width,
+                           gamma_over_ER=self.softness / self.half_width)
+        return numbers
 
     def where(self, scene_where):
         return f"{scene_where} ({self.label})" if self.label else scene_where
@@ -418,10 +443,13 @@ def scene_from_mapping(mapping, name):
     tension = exactly_one(solid, ("gamma_SV", "gamma_SL"), f"{where}.solid")
     exactly_one(solid, ("E", "softness"), f"{where}.solid")
     exactly_one(solid, ("h", "h_over_a"), f"{where}.solid", required=False)
+    exactly_one(liquid, ("half_width", "half_width_over_a"), f"{where}.liquid", required=False)
 
     readers = [
         (liquid, "liquid", "gamma", read_positive("tension", "the liquid-vapour tension gamma")),
         (liquid, "liquid", "theta_Y", read_angle("theta_Y")),
+        (liquid, "liquid", "half_width", read_positive("length", "the drop's half-width R")),
+        (liquid, "liquid", "half_width_over_a", read_dimensionless("half_width_over_a")),
         (solid, "solid", tension, read_tension),
         (solid, "solid", "E", read_positive("modulus", "Young's modulus E", infinite=True)),
         (solid, "solid", "softness", read_dimensionless("softness")),
@@ -454,6 +482,7 @@ def scene_from_mapping(mapping, name):
         points.append(scene_point(values, label))
 
     outputs, figures, models, accuracy = read_wants(mapping.get("wants", {}), f"{where}.wants")
+    check_drop_wanted(points, outputs, figures, models, where)
     return Scene(name=name, description=text_of(mapping, "description", where),
                  reference=text_of(mapping, "reference", where),
                  inputs=tuple(inputs), points=tuple(points), outputs=outputs,
@@ -474,7 +503,7 @@ def scene_point(values, label):
                              "solid (E: inf or softness: 0)")
     transmission = values["transmission"].value if "transmission" in values else "normal"
     return Point(label, theta_Y, gamma_SV, softness, thickness_of(values, a), theta_S,
-                 transmission, elastocapillary)
+                 transmission, elastocapillary, half_width_of(values, a))
 
 
 def solid_vapour_tension(values, gamma, theta_Y):
@@ -532,6 +561,62 @@ def thickness_of(values, a):
         raise ParameterError(f"{h.where} = {h.text!r}: the layer must be thicker than the "
                              f"molecular size a = {show(a)} (h/a = {h_over_a:.3g})")
     return h_over_a
+
+
+def half_width_of(values, a):
+    """A drop's R/a from half_width_over_a or half_width (inf: no drop), within the drop's
+    range (:data:`wetsim.cases.validation.RANGES`)."""
+    if "half_width_over_a" in values:
+        R = values["half_width_over_a"]
+        half_width = R.value
+    elif "half_width" in values:
+        R = values["half_width"]
+        if is_infinite(R.value):
+            raise ParameterError(f"{R.where} = {R.text!r}: a drop's half-width must be finite "
+                                 "(leave it out for a single contact line)")
+        if a is None:
+            raise ParameterError(f"{R.where} = {R.text!r}: a half-width needs the molecular "
+                                 "size a (R/a); or give liquid.half_width_over_a")
+        half_width = rounded(ratio(R.value, a))
+    else:
+        return math.inf
+    allowed = RANGES["half_width"]
+    if half_width not in allowed:
+        size = f", a = {show(a)}" if a is not None and "half_width" in values else ""
+        raise ParameterError(f"{R.where} = {R.text!r}: R/a = {half_width:.3g} is outside the "
+                             f"allowed range {allowed} ({allowed.meaning}{size})")
+    return half_width
+
+
+def drop_wanted(outputs, figures):
+    """A drop's apparent angle is wanted (as an output or as a figure)."""
+    return "apparent_angle" in outputs or "apparent_angle" in figures
+
+
+def check_drop_wanted(points, outputs, figures, models, where):
+    """A drop's apparent angle needs a half-width on every point, a flat solid and normal
+    transmission (docs/theory.md 4.6), and a drop or continuum model; a half-width serves
+    only that output."""
+    wanted = drop_wanted(outputs, figures)
+    for point in points:
+        here = point.where(where)
+        if not wanted:
+            if math.isfinite(point.half_width):
+                raise ParameterError(f"{here}.liquid.half_width: a drop's half-width serves the "
+                                     "output apparent_angle, which wants.outputs does not list")
+            continue
+        if math.isinf(point.half_width):
+            raise ParameterError(f"{here}.wants.outputs: apparent_angle needs the drop's "
+                                 "half-width, liquid.half_width (or half_width_over_a)")
+        if point.theta_S != math.pi:
+            raise ParameterError(f"{here}.wants.outputs: apparent_angle: a drop sits on a flat "
+                                 "solid (no solid.theta_S)")
+        if point.transmission != "normal" and point.softness > 0:
+            raise ParameterError(f"{here}.wants.outputs: apparent_angle: a drop on an elastic "
+                                 "solid takes normal transmission (solid.transmission)")
+    if wanted and models and not {"dft", "continuum"} & set(models):
+        raise ParameterError(f"{where}.wants.model = {', '.join(models)}: the apparent angle "
+                             "needs the dft or the continuum model (the closed form has no drop)")
 
 
 def profiles_wanted(outputs, figures):
@@ -599,6 +684,11 @@ class PlannedCase:
     @property
     def case_id(self):
         return self.case.case_id()
+
+    @property
+    def key(self):
+        """``(point label, model, drop half-width)``: the case's place in its scene."""
+        return self.point.label, self.case.model, self.case.half_width
 
 
 def angle_change(point, softness_from, softness_to):
@@ -674,9 +764,13 @@ def horizontal_decision(scene, model):
 
 
 def model_decisions(scene, point, elastic):
-    """``[(model, Decision), ...]``: the models that compute the point, each once: those
-    requested, or the tip's (:func:`tip_decision`) and the ridge's
-    (:func:`ridge_decision`) for the outputs wanted."""
+    """``[(model, drop, Decision), ...]``: the cases that compute the point, each once: those
+    of the requested models, or the tip's (:func:`tip_decision`), the ridge's
+    (:func:`ridge_decision`) and the drop's (:func:`drop_decision`) for the outputs wanted.
+    ``drop``: the case is the drop of the point's half-width, not a single line."""
+    drop = drop_wanted(scene.outputs, scene.figures)
+    line = any(output != "apparent_angle" for output in scene.outputs) or any(
+        figure != "apparent_angle" for figure in scene.figures)
     if scene.models:
         for model in scene.models:
             if model == "dft" and elastic and not point.softness <= DFT_MAX_SOFTNESS:
@@ -689,20 +783,27 @@ def model_decisions(scene, point, elastic):
                 raise ParameterError(
                     f"{scene.where}.wants.model = continuum: {point.label or 'the scene'} is "
                     "no elastic solid of finite softness (the continuum ridge needs one)")
-        return [(model, Decision("continuum" if model == "continuum" else "dft",
-                                 model != "analytic", f"{model} model requested (wants.model)"))
-                for model in scene.models]
+        requested = [(model, False, Decision("continuum" if model == "continuum" else "dft",
+                                             model != "analytic",
+                                             f"{model} model requested (wants.model)"))
+                     for model in scene.models if line]
+        return requested + [(model, True, Decision("drop", True, f"{model} model requested "
+                                                   "(wants.model), for the drop's apparent angle"))
+                            for model in scene.models if drop and model != "analytic"]
     wanted = []
     ridge = ridge_wanted(scene.outputs, scene.figures) and elastic
     if ridge:
-        wanted.append(ridge_decision(point))
-    if set(TIP_OUTPUTS) & set(scene.outputs) or profiles_wanted(scene.outputs, scene.figures) \
-            or not ridge:    # a rigid point that wants only the ridge gets its angles
-        wanted.insert(0, tip_decision(scene, point, elastic))
+        wanted.append((*ridge_decision(point), False))
+    tip = set(TIP_OUTPUTS) & set(scene.outputs) or profiles_wanted(scene.outputs, scene.figures)
+    if tip or not (ridge or drop) or ridge_wanted(scene.outputs, scene.figures) and not ridge:
+        # a rigid point that wants the ridge gets its angles
+        wanted.insert(0, (*tip_decision(scene, point, elastic), False))
+    if drop:
+        wanted.append((*drop_decision(scene, point, elastic), True))
     decisions = {}
-    for model, decision in wanted:
-        decisions.setdefault(model, decision)
-    return list(decisions.items())
+    for model, decision, is_drop in wanted:
+        decisions.setdefault((model, is_drop), decision)
+    return [(model, is_drop, decision) for (model, is_drop), decision in decisions.items()]
 
 
 def tip_decision(scene, point, elastic):
@@ -775,7 +876,31 @@ def ridge_decision(point):
         "tip's own size, where the continuum misses the dft's stress; the dft computes it"))
 
 
-def validity_warnings(scene, point, model, elastic):
+def drop_decision(scene, point, elastic):
+    """``(model, Decision)`` of a drop's apparent angle, on the drop's scale R."""
+    R = point.half_width
+    if not elastic:
+        return ("dft", Decision(
+            "drop", True, f"a drop of R = {R:.3g} a on a rigid flat solid: its apparent angle is "
+                          "Young's to O(a/R); the dft drop computes it (no elasticity, seconds "
+                          "at any R)"))
+    scale = f"R = {R:.3g} a, gamma/(E R) = {point.softness / R:.3g}"
+    if R <= DROP_DFT_HALF_WIDTH and point.softness <= DFT_MAX_SOFTNESS:
+        return ("dft", Decision(
+            "drop", True, f"the apparent angle of a drop ({scale}): the dft drop (docs/theory.md "
+                          "4.6); the continuum drop (R8), pulled by its tips' balance (R7), lies "
+                          "5e-4 to 3.3e-2 rad from it at R = 1e2-1e5 a (study double_transition), "
+                          f"above the {scene.accuracy} target {scene.target_error:g} rad"))
+    beyond = (f"R beyond the dft drop's measured {DROP_DFT_HALF_WIDTH:g} a"
+              if R > DROP_DFT_HALF_WIDTH else
+              f"softness beyond the dft model's range [0, {DFT_MAX_SOFTNESS:g}]")
+    return ("continuum", Decision(
+        "drop", True, f"the apparent angle of a drop ({scale}), {beyond}: the continuum drop "
+                      "(docs/theory.md (R8)), pulled by its tips' balance (R7) (a warning says "
+                      "how far it was from the dft's)"))
+
+
+def validity_warnings(scene, point, model, elastic, drop=False):
     """Where the case lies outside what the model can claim, and what is done then."""
     if not elastic:
         return (["no ridge: the solid is rigid here (its surface stays flat); its angles are "
@@ -802,6 +927,12 @@ def validity_warnings(scene, point, model, elastic):
             f"{BENCHMARKED_SOFTNESS:g}, h/a <= {BENCHMARKED_H_OVER_A:g}; "
             "the hard-case studies): convergence is not guaranteed; a case that fails "
             "is stored as not converged")
+    if model == "continuum" and drop:
+        warnings.append(
+            "the continuum drop's apparent angle is a closure, the tips' balance (R7): it lay "
+            "5e-4 to 3.3e-2 rad from the dft drop's at R = 1e4-1e5 a and softness 0.1-1e4 (study "
+            "double_transition, docs/findings.md), more than the targets; take it as an "
+            "estimate of that size")
     if model == "continuum" and point.transmission == "vectorial":
         warnings.append(
             "the continuum ridge pulled at Young's angle with vectorial transmission, beyond "
@@ -829,7 +960,7 @@ def plan_point(scene, point):
     elasticity = elasticity_decision(scene, point)
     elastic = elasticity.on
     entries = []
-    for model, model_decision in model_decisions(scene, point, elastic):
+    for model, drop, model_decision in model_decisions(scene, point, elastic):
         if elastic:
             half_space = half_space_decision(scene, point, model)
             substrate = {"kind": "elastic", "softness": point.softness,
@@ -848,12 +979,16 @@ def plan_point(scene, point):
                    "substrate": substrate}
         if model != "analytic":
             mapping["resolution"] = scene.accuracy
-        if model == "continuum":
+        if drop:      # a continuum drop's pull is its tips' balance (R7), its default
+            mapping["drop"] = {"half_width": point.half_width}
+            if model == "continuum":
+                mapping["membrane"] = RIDGE_CONTINUUM["membrane"]
+        elif model == "continuum":
             mapping.update(RIDGE_CONTINUUM)
         case = case_from_mapping(mapping, where=point.where(scene.where))
         seconds, basis = expected_seconds(case, scene.accuracy)
         entries.append(PlannedCase(point, case, (*decisions, model_decision),
-                                   tuple(validity_warnings(scene, point, model, elastic)),
+                                   tuple(validity_warnings(scene, point, model, elastic, drop)),
                                    seconds, basis))
     return entries
 
@@ -869,8 +1004,7 @@ class Plan:
 
     def cases(self):
         """``{case_id: Case}``, each case once (points that need the same case share it)."""
-        return merge_cases({self.scene.where: {(entry.point.label, entry.case.model): entry.case
-                                               for entry in self.entries}})
+        return merge_cases({self.scene.where: {entry.key: entry.case for entry in self.entries}})
 
     def seconds(self):
         """Expected wall time of the distinct cases, s."""
@@ -881,7 +1015,8 @@ class Plan:
         """``{study: {case_id: Case}}``, each a full Cartesian grid (:func:`scene_studies`)."""
         groups = {}
         for case_id, case in self.cases().items():
-            group = f"{self.scene.name}_{case.model}_{case.substrate.kind}"
+            group = (f"{self.scene.name}_{case.model}_{case.substrate.kind}"
+                     + ("_drop" if case.drop is not None else ""))
             groups.setdefault(group, {})[case_id] = case
         studies = {}
         for name, cases in groups.items():
@@ -900,6 +1035,8 @@ class Plan:
             wanted.append("profiles")
         if "ridge" in self.scene.outputs:
             wanted.append("ridge")
+        if "apparent_angle" in self.scene.outputs and len(softnesses) > 1:
+            wanted.append("apparent_angle")
         return tuple(wanted)
 
     def figures(self):
@@ -907,12 +1044,16 @@ class Plan:
         studies = self.studies()
         sources = {
             "angles_vs_softness": [name for name, cases in studies.items()
-                                   if any(c.substrate.kind == "elastic" for c in cases.values())],
+                                   if any(c.substrate.kind == "elastic" and c.drop is None
+                                          for c in cases.values())],
             "profiles": [name for name, cases in studies.items()
-                         if any(c.model == "dft" for c in cases.values())],
+                         if any(c.model == "dft" and c.drop is None for c in cases.values())],
             "ridge": [name for name, cases in studies.items()
                       if any(c.model in ("dft", "continuum") and c.substrate.kind == "elastic"
-                             for c in cases.values())],
+                             and c.drop is None for c in cases.values())],
+            "apparent_angle": [name for name, cases in studies.items()
+                               if any(c.drop is not None and c.substrate.kind == "elastic"
+                                      for c in cases.values())],
         }
         return {figure: sources[figure] for figure in self.figure_names() if sources[figure]}
 
@@ -973,8 +1114,8 @@ def merge_plans(plans):
 
     Two different cases on one id are refused (:func:`wetsim.studies.grid.merge_cases`).
     """
-    return merge_cases({plan.scene.where: {(entry.point.label, entry.case.model): entry.case
-                                           for entry in plan.entries} for plan in plans})
+    return merge_cases({plan.scene.where: {entry.key: entry.case for entry in plan.entries}
+                        for plan in plans})
 
 
 def combined_text(plans):
@@ -1019,6 +1160,9 @@ def plan_text(plan):
                    f"gamma/(E h) = {n['gamma_over_Eh']:.3g}, theta_Y = {point.theta_Y:.4g} rad")
         if point.elastocapillary_length is not None:
             derived += f", gamma/E = {show_length(point.elastocapillary_length)}"
+        if "half_width" in n:
+            derived += (f"; the drop's R/a = {n['half_width']:.3g}, "
+                        f"gamma/(E R) = {n['gamma_over_ER']:.3g}")
         lines.append(wrapped("derived: " + derived, "  "))
         for entry in (e for e in plan.entries if e.point is point):
             case_id = entry.case_id
