@@ -149,12 +149,14 @@ def test_the_jobs_ran_in_slurm_from_the_workdir_with_this_python(runs):
         assert made_in_slurm == case.name.startswith("dft_"), case.name
 
 
-def test_the_slurm_jobs_are_the_kernels_the_dft_cases_and_one_aggregate(runs):
+def test_the_slurm_jobs_are_the_kernels_and_the_dft_cases(runs):
+    """numba_cache and each DFT case a SLURM job; the analytic cases, the datasets and the
+    tables made by the submitting Snakemake (local rules)."""
     logs = slurm_logs(runs["slurm"])
-    groups = [path for path in logs if path.parent.name.startswith("group_")]
-    assert groups, "no group job"
-    # numba_cache alone, each DFT case alone, the datasets and tables in one
-    assert len(logs) == 1 + N_DFT_CASES + 1
+    assert len(logs) == 1 + N_DFT_CASES
+    folders = {next(part for part in path.relative_to(runs["slurm"]).parts
+                    if part.startswith(("rule_", "group_"))) for path in logs}
+    assert folders == {"rule_numba_cache", "rule_solve_case"}
 
 
 def same(a, b):

@@ -31,8 +31,8 @@ slurm-init-seconds-before-status-checks: 10
 
 # Memory from measured job costs: a DFT case's script peaks at 215-345 MB
 # (results/benchmarks/cases/*.tsv of the default study, 2026-12-14); a whole SLURM
-# job (two Snakemake processes, srun, the script) peaked at 770 MB (DFT, fast), 700 MB (numba_cache,
-# datasets, tables) on the one-node test cluster (RSS summed over the job's
+# job (two Snakemake processes, srun, the script) peaked at 770 MB (DFT, fast), 700 MB
+# (numba_cache) on the one-node test cluster (RSS summed over the job's
 # processes, 2026-12-15). solve_case keeps its own runtime (time_limit // 60 + 5
 # min) and threads (1); runtime elsewhere is minutes, 30 times what the jobs took.
 default-resources:
@@ -46,53 +46,9 @@ set-resources:
   solve_case:
     mem_mb: 1500
     cpus_per_task: 1
-  study_dataset:          # a few seconds each
-    mem_mb: 1000
-    runtime: 5
-    cpus_per_task: 1
-  figure:
-    mem_mb: 1000
-    runtime: 5
-    cpus_per_task: 1
-  table:
-    mem_mb: 1000
-    runtime: 5
-    cpus_per_task: 1
-  scene_figure:
-    mem_mb: 1000
-    runtime: 5
-    cpus_per_task: 1
-  scene_cases:
-    mem_mb: 1000
-    runtime: 5
-    cpus_per_task: 1
-  accuracy_cost:
-    mem_mb: 1000
-    runtime: 10
-    cpus_per_task: 1
-
-# Grouping: a SLURM job costs seconds of scheduling and Snakemake start-up. The
-# analytic and continuum cases (a millisecond, a second) are no SLURM jobs:
-# solve_quick_case is a local rule, run in this Snakemake's process (force-use-threads,
-# from profiles/default). A
-# DFT case (1 s to minutes) is a SLURM job of its own. The aggregation rules
-# (datasets, figures, tables) of the study go into one job at the end.
-# The plugin runs the jobs of a group one after another (it starts the group's
-# Snakemake with --jobs 1, plugin issue #469), so a group job gets one CPU:
-# cpus_per_task=1 as a "local" resource limits each submitted job (not the whole
-# run; raise it for a grouped rule that needs more CPUs), and Snakemake stacks a
-# group's jobs in series to fit it, asking for the sum of their runtimes and the
-# largest mem_mb (docs/cluster.md).
-resources:
-  - cpus_per_task=1
-set-resource-scopes:
-  - cpus_per_task=local
-groups:
-  study_dataset: aggregate
-  figure: aggregate
-  table: aggregate
-  scene_figure: aggregate
-  scene_cases: aggregate
-  accuracy_cost: aggregate
-group-components:
-  aggregate: 1000
+# Local jobs: a SLURM job costs seconds of scheduling and Snakemake start-up. The
+# analytic and continuum cases (a millisecond, a second) and the datasets, figures, tables
+# and the accuracy-cost outputs (seconds each) are no SLURM jobs: they are local rules, run
+# in this Snakemake's process (force-use-threads, from profiles/default), one at a time.
+# The numba warm-up and each DFT case (1 s to minutes) are SLURM jobs of their own
+# (docs/cluster.md).

@@ -66,7 +66,8 @@ rule solve_quick_case:
 
 
 rule accuracy_cost:
-    """What accuracy costs in time: the convergence ladders against their references."""
+    """What accuracy costs in time: the convergence ladders against their references (in
+    Snakemake's process: common.smk, in_process)."""
     input:
         cases=[f"results/cases/{rung.case_id}.nc" for rung in RUNGS],
         benchmarks=[job_benchmark(rung.case_id) for rung in RUNGS],
@@ -97,6 +98,7 @@ rule accuracy_cost:
         ),
     log:
         "results/logs/accuracy_cost.log",
+    localrule: True
     params:
         rungs=[
             dict(label=r.label, kind=r.kind, knob=r.knob, value=r.value, case_id=r.case_id)
@@ -104,5 +106,12 @@ rule accuracy_cost:
         ],
         # redrawn when its output module changes (wetsim.io.provenance.source_hash)
         code=drawing_code("accuracy_cost"),
-    script:
-        "../scripts/accuracy_cost.py"
+    run:
+        in_process(
+            log[0],
+            "write_accuracy_cost",
+            params.rungs,
+            input.cases,
+            input.benchmarks,
+            {name: output[name] for name in ACCURACY_COST},
+        )

@@ -1,6 +1,7 @@
 # Config loading and validation, the case grid, and helpers shared by the rules.
 # With --config scene=PATH only that scene runs (its studies, figures and table under
 # results/scenes/NAME/); otherwise the studies of config/config.yaml.
+import contextlib
 import threading
 
 import yaml
@@ -69,8 +70,9 @@ for _kind, _entries in (("figure", FIGURES), ("table", TABLES)):
                 )
 
 
-# An analytic or continuum case is solved in this process (rule solve_quick_case), one at
-# a time: the netCDF library (HDF5) is not thread-safe.
+# An analytic or continuum case (rule solve_quick_case), a dataset, figure or table is made
+# in this process, one at a time: the netCDF library (HDF5) and matplotlib's pyplot are not
+# thread-safe.
 _IN_PROCESS = threading.Lock()
 
 
@@ -80,6 +82,17 @@ def solve_in_process(identity, path, log):
         write_case(result, path)
     with open(log, "w") as handle:
         print(result.summary(), file=handle)
+
+
+def in_process(log, job, *args):
+    """``wetsim.outputs.jobs.<job>(*args)`` in this process, its printed output and warnings
+    to ``log``; imported at the first such job, so that a dry run imports no xarray or
+    matplotlib."""
+    with _IN_PROCESS, open(log, "w") as handle:
+        with contextlib.redirect_stdout(handle), contextlib.redirect_stderr(handle):
+            from wetsim.outputs import jobs
+
+            getattr(jobs, job)(*args)
 
 
 # A case depends on the source of its solver (wetsim.io.provenance.code_hash): a change of

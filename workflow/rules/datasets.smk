@@ -1,4 +1,5 @@
-# Aggregate the case files of a study into one xarray dataset.
+# Aggregate the case files of a study into one xarray dataset (in Snakemake's process:
+# common.smk, in_process).
 
 
 rule study_dataset:
@@ -8,7 +9,8 @@ rule study_dataset:
         "results/datasets/{study}.nc",
     log:
         "results/logs/datasets/{study}.log",
+    localrule: True
     params:
         study=lambda wildcards: wildcards.study,
-    script:
-        "../scripts/study_dataset.py"
+    run:
+        in_process(log[0], "write_dataset", list(input), params.study, output[0])

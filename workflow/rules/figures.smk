@@ -1,4 +1,5 @@
-# The figures, drawn from the study datasets by their output modules (wetsim.outputs).
+# The figures, drawn from the study datasets by their output modules (wetsim.outputs), in
+# Snakemake's process (common.smk, in_process).
 
 
 rule figure:
@@ -20,12 +21,22 @@ rule figure:
         "results/logs/figures/{figure}.log",
     wildcard_constraints:
         figure="|".join(FIGURES) or "(?!)",
+    localrule: True
     params:
         figure=lambda wildcards: wildcards.figure,
         # redrawn when its output module changes (wetsim.io.provenance.source_hash)
         code=lambda wildcards: drawing_code(wildcards.figure),
-    script:
-        "../scripts/figure.py"
+    run:
+        in_process(
+            log[0],
+            "write_figure",
+            params.figure,
+            input.datasets,
+            input.cases,
+            output.pdf,
+            output.png,
+            output.caption,
+        )
 
 
 rule scene_figure:
@@ -51,9 +62,20 @@ rule scene_figure:
     wildcard_constraints:
         scene=SCENE.name if SCENE else "(?!)",
         figure="|".join(SCENE_FIGURES) or "(?!)",
+    localrule: True
     params:
         figure=lambda wildcards: SCENE_FIGURE_OUTPUTS[wildcards.figure],
         options=lambda wildcards: scene_figure_options(wildcards.figure),
         code=lambda wildcards: drawing_code(SCENE_FIGURE_OUTPUTS[wildcards.figure]),
-    script:
-        "../scripts/figure.py"
+    run:
+        in_process(
+            log[0],
+            "write_figure",
+            params.figure,
+            input.datasets,
+            input.cases,
+            output.pdf,
+            output.png,
+            output.caption,
+            params.options,
+        )

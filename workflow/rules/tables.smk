@@ -1,4 +1,5 @@
-# The tables, computed from the study datasets by their output modules (wetsim.outputs).
+# The tables, computed from the study datasets by their output modules (wetsim.outputs), in
+# Snakemake's process (common.smk, in_process).
 
 
 rule table:
@@ -18,11 +19,21 @@ rule table:
         "results/logs/tables/{table}.log",
     wildcard_constraints:
         table="|".join(TABLES) or "(?!)",
+    localrule: True
     params:
         table=lambda wildcards: wildcards.table,
         code=lambda wildcards: drawing_code(wildcards.table),
-    script:
-        "../scripts/table.py"
+    run:
+        in_process(
+            log[0],
+            "write_table",
+            params.table,
+            input.datasets,
+            output.csv,
+            output.md,
+            output.html,
+            output.caption,
+        )
 
 
 rule scene_cases:
@@ -43,8 +54,18 @@ rule scene_cases:
         "results/logs/scenes/{scene}/cases.log",
     wildcard_constraints:
         scene=SCENE.name if SCENE else "(?!)",
+    localrule: True
     params:
         table="cases",
         code=drawing_code("cases"),
-    script:
-        "../scripts/table.py"
+    run:
+        in_process(
+            log[0],
+            "write_table",
+            params.table,
+            input.datasets,
+            output.csv,
+            output.md,
+            output.html,
+            output.caption,
+        )
