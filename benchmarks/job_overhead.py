@@ -1,8 +1,9 @@
 """What a case job costs beyond its solve: Snakemake's benchmark record of every case job
-against the solve time its case file records (issue 26, item 1).
+against the solve time its case file records (issue 26, item 1); and the whole run.
 
 A small study (analytic cases of the Fig. 4 sweep, and DFT cases: rigid wedges and a
-coupled layer at the ``fast`` preset) is run from scratch by ``snakemake --cores 2`` with
+coupled layer at the ``fast`` preset; their three datasets, two tables and a figure) is
+run from scratch by ``snakemake --cores 2`` with
 the default profile, in a fresh folder, with the Snakefile, workflow and profiles of a
 tree and its ``src`` first on the path.  For each case job: ``s`` of
 ``results/benchmarks/cases/<case>.tsv`` (the job's wall time as Snakemake measured it)
@@ -40,7 +41,7 @@ from benchmarks.harness import (
 
 
 def study(quick):
-    """The study's config: analytic and DFT cases, no figure or table."""
+    """The study's config: analytic and DFT cases, two tables and a figure of them."""
     points = 2 if quick else 16
     return {
         "studies": {
@@ -59,8 +60,9 @@ def study(quick):
                                       "softness": [0.1] if quick else [0.1, 1.0, 3.0],
                                       "h_over_a": [100], "transmission": ["normal"]}},
         },
-        "figures": {},
-        "tables": {},
+        "figures": {"fig4_angles_vs_softness": {"studies": ["analytic", "coupled"]}},
+        "tables": {"limits": {"studies": ["analytic", "coupled"]},
+                   "fig2_dft_vs_eq3": {"studies": ["dft"]}},
     }
 
 

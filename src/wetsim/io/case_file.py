@@ -160,7 +160,9 @@ METADATA = {
              f"the line, the continuum ridge of the same tensions and net force on the same "
              f"nodes (docs/theory.md 4.7) / a") for d in MISMATCH_DISTANCES},
     "ridge_height": ("1", "height of the solid at the contact line above the undeformed "
-                          "surface / a"),
+                          "surface / a (on the half-space in its gauge, docs/theory.md 3.4: "
+                          "a point force moves the surface at 10 interface extents by "
+                          "nothing; below 0 where the tension spreads the load beyond)"),
     "continuation_steps": ("1", "steps of the continuation in softness"),
     "continuation_folds": ("1", "turning points of the solution branch passed by the "
                            "continuation (> 0: several solutions at some softness on the way)"),
