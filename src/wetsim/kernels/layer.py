@@ -111,6 +111,10 @@ _DXI = 0.02
 _LARGE = 0.1  # elements of length >= _LARGE * h use the antiderivative formula
 _NEAR = 3.0  # log moments + smooth quadrature when distance <= _NEAR * length
 _NGAUSS = 8
+# beyond _FAR element lengths the kernel varies little over the element: _NGAUSS_FAR points
+# (their error ~ (length / 2 distance)^8, below 1e-10 of the element's integral)
+_FAR = 10.0
+_NGAUSS_FAR = 4
 
 
 @dataclass(frozen=True)
@@ -301,9 +305,9 @@ def _tables():
     return np.ascontiguousarray(coef), ext
 
 
-@functools.lru_cache(maxsize=1)
-def _gauss():
-    t, w = np.polynomial.legendre.leggauss(_NGAUSS)
+@functools.lru_cache(maxsize=2)
+def _gauss(points=_NGAUSS):
+    t, w = np.polynomial.legendre.leggauss(points)
     return 0.5 * (t + 1.0), 0.5 * w
 
 
@@ -442,15 +446,15 @@ def _log_moments(tau):
 
 
 @jit_parallel
-def _assemble(xt, xn, h, half, log_ref, coef, ext, gt, gw):
-    """Influence matrix (2M, 2N) for unit softness; see module docstring."""
+def _assemble(xt, xn, h, half, log_ref, coef, ext, gt, gw, gt_far, gw_far):
+    """Influence matrix (2M, 2N) for unit softness; see module docstring.  Gauss rules: ``gt,
+    gw`` within ``_FAR`` element lengths of the target, ``gt_far, gw_far`` beyond."""
     m = xt.size
     n = xn.size
     out = np.zeros((2 * m, 2 * n))
     inv_h = 0.0 if half else 1.0 / h
     log_h = 0.0 if half else math.log(h)
     kf = 3.0 / (2.0 * math.pi)
-    ng = gt.size
     for i in prange(m):
         xi_t = xt[i]
         for e in range(n - 1):
@@ -495,9 +499,10 @@ def _assemble(xt, xn, h, half, log_ref, coef, ext, gt, gw):
                     a_xx1 = -kf * dl * (half_log + mom1)
                     a_zz0 = a_xx0
                     a_zz1 = a_xx1
-                for q in range(ng):
-                    t = gt[q]
-                    w = gw[q] * dl
+                qt, qw = (gt_far, gw_far) if dist > _FAR * dl else (gt, gw)
+                for q in range(qt.size):
+                    t = qt[q]
+                    w = qw[q] * dl
                     y = xi_t - (xl + dl * t)
                     if half:
                         if near:
@@ -627,11 +632,11 @@ def influence_matrix(x_nodes, h_over_a, softness=1.0, *, ref_length=1.0, x_eval=
         raise ValueError("x_nodes must be a strictly increasing 1-D array of >= 2 nodes")
     xt = xn if x_eval is None else np.ascontiguousarray(np.asarray(x_eval, dtype=float).ravel())
     coef, ext = _tables()
-    gt, gw = _gauss()
     half = math.isinf(h)
     if half and not ref_length > 0:
         raise ValueError("ref_length must be positive")
-    args = (1.0 if half else h, half, math.log(ref_length), coef, ext, gt, gw)
+    args = (1.0 if half else h, half, math.log(ref_length), coef, ext, *_gauss(),
+            *_gauss(_NGAUSS_FAR))
     if x_eval is None and xn.size % 2 == 1 and np.array_equal(xn, -xn[::-1]):
         m = _mirrored(_assemble(xn[xn.size // 2:], xn, *args))
     else:
