@@ -86,13 +86,15 @@ def test_thin_layer_ridge_tends_to_its_closed_form_at_second_order():
 
 @pytest.mark.parametrize("gamma_wet, gamma_dry", [(2.0, 1.0), (4.0, 1.0), (3.0, 2.0)])
 def test_tilts_split_as_the_root_of_the_tension_ratio(gamma_wet, gamma_dry):
-    """(C5) on the half-space: near the line (3 a, elastocapillary length 1.5e3-6e3 a) the
-    slope ratio is sqrt(Gamma_wet/Gamma_dry), and the two tensions carry the line force."""
+    """(C5) on the half-space: near the line (chords of a, elastocapillary length 1.5e3-6e3 a)
+    the slope ratio is sqrt(Gamma_wet/Gamma_dry) to 0.2 % (7e-4 measured; on chords of 3 a
+    1.8e-3, the chord's share of the elastocapillary length), and the two tensions carry
+    the line force."""
     x, c = continuum.ridge_nodes(DEFAULT, 1000.0, math.inf, max(gamma_wet, gamma_dry))
     ridge = continuum.solve_ridge(1000.0, math.inf, gamma_wet, gamma_dry, (0.0, 1.0), x, c)
-    wet, dry = ridge.slopes(3.0)
-    assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=3e-3)
-    assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=5e-3)
+    wet, dry = ridge.slopes(1.0)
+    assert dry / wet == pytest.approx(corner.tilt_ratio(gamma_wet, gamma_dry), rel=2e-3)
+    assert gamma_wet * wet + gamma_dry * dry == pytest.approx(1.0, rel=2e-3)
 
 
 @pytest.mark.parametrize("h_over_a, spread, exact", [(300.0, 0.0, False), (300.0, 1.0, True),
