@@ -131,7 +131,7 @@ def test_an_exception_inside_a_solver_is_a_failed_case_not_a_crash(monkeypatch, 
 def test_a_dataset_says_which_nan_is_a_failed_case(tmp_path):
     """NaN in a study dataset is explained: an undefined variable or a case that failed."""
     paths = []
-    for softness, limit in ((0.1, None), (3.0, 0.05)):
+    for softness, limit in ((0.1, None), (3.0, 0.0)):    # 0: past at the first check
         case = corner("dft", 0.96, 1.0, softness, 100, "normal")
         result = solve_case(case, time_limit=limit)
         paths.append(tmp_path / f"{case.case_id()}.nc")
