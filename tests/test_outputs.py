@@ -27,7 +27,7 @@ def test_the_outputs_are_the_modules_that_draw_or_tabulate():
     modules = {module.name for module in pkgutil.iter_modules(outputs.__path__)}
     figures, tables = set(outputs.names("figure")), set(outputs.names("table"))
     assert figures & tables == {"double_transition", "vectorial_soft_end", "ridge_across_scales"}
-    assert modules - figures - tables == {"common", "style", "accuracy_cost"}
+    assert modules - figures - tables == {"common", "style", "accuracy_cost", "jobs"}
     assert {name for name in figures if outputs.output(name).READS_CASE_FILES} == {
         "fig1_profiles", "lens_profiles", "ridge_across_scales", "ridge_profiles"}
     # the registry reads the sources; importing the modules says the same

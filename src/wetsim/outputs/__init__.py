@@ -20,7 +20,8 @@ a table's comparison by importing that table's module (its rerun trigger, the so
 hash of the module and of what it imports, then covers both).
 
 Helpers, no outputs: ``common`` (the selection of cases, the files of a table, the words
-of the captions) and ``style`` (the figures' markers and saving).  ``accuracy_cost`` holds
+of the captions), ``style`` (the figures' markers and saving) and ``jobs`` (what the
+pipeline's drawing rules run: an output from its input files).  ``accuracy_cost`` holds
 the two tables and the figure of the rule of that name, drawn from the rungs of the
 ``convergence`` section rather than from study datasets.
 
