@@ -207,8 +207,9 @@ def converged_sentence(cases, noun="case"):
 
 
 def row_label(row):
-    """A table row's case: model, transmission and its coordinates."""
+    """A table row's case: model, transmission and its coordinates (a half-width only for a
+    drop: inf is a single line)."""
     words = [row["model"], row["transmission"]] + [
         f"{name} = {config_value(row[dim])}" for dim, name in CASE_DIMS.items()
-        if name and dim in row]
+        if name and dim in row and not (dim == "half_width" and math.isinf(row[dim]))]
     return ", ".join(words)
