@@ -21,7 +21,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from wetsim.kernels.layer import influence_matrix, node_weights
 from wetsim.physics.wedge import liquid_angle
@@ -345,6 +344,8 @@ def balanced_pull(ridge_of, theta_Y, distance):
         ridges[pull] = ridge_of(pull)
         return tip_mismatch(pull, *ridges[pull].tip(distance), theta_Y)
 
+    from scipy.optimize import brentq  # here: a DFT job imports this module for the ridge
+                                       # it is compared with, and needs no root finder
     pull = brentq(mismatch, *PULL_BRACKET, xtol=PULL_TOLERANCE)
     return pull, ridges[pull] if pull in ridges else ridge_of(pull)
 

@@ -56,9 +56,9 @@ def expected_seconds(case, preset="default"):
     kind = case.kind
     points = preset_seconds(kind, preset)
     basis = f"measured {kind} cases at the {preset} preset (wetsim/data/accuracy_cost.csv)"
-    factor, drop = ((DROP_COST_FACTOR, f", times {DROP_COST_FACTOR:g} for a drop")
-                    if case.drop is not None else (1.0, ""))
+    factor, of_drop = ((DROP_COST_FACTOR, f", times {DROP_COST_FACTOR:g} for a drop")
+                       if case.drop is not None else (1.0, ""))
     if kind == "rigid":
-        return factor * sum(t for _, t in points) / len(points), basis + drop
+        return factor * sum(t for _, t in points) / len(points), basis + of_drop
     return (factor * _interpolate(points, case.softness),
-            basis + ", interpolated in softness" + drop)
+            basis + ", interpolated in softness" + of_drop)
