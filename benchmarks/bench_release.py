@@ -47,8 +47,9 @@ CASES = {
                                       ("vectorial", 1000.0))},
 }
 
-#: The targets of issue 11 (s per case at the default resolution, on 2 cores).
-TARGETS = dict(zip(CASES, (0.1, 1.0, 1.5, 4.0)))
+#: The targets of issue 26 (a case file's wall time at the default resolution, error
+#: estimates included, second solve of a process, on 2 cores).
+TARGETS = dict(zip(CASES, (0.05, 0.5, 0.8, 2.0)))
 
 CHILD = """
 import json, sys, time

@@ -135,12 +135,15 @@ def test_a_rerun_gives_the_same_numbers_bit_for_bit(two_runs, name):
 
 def test_solve_reports_every_continuation_step_on_stderr(two_runs):
     proc, ds = two_runs["coupled"][0]
-    steps = [line for line in proc.stderr.splitlines() if line.startswith("solve: step ")]
+    lines = proc.stderr.splitlines()
+    # docs/theory.md (N6): the continuation at 4 times the spacing, then the case's nodes
+    steps = [line for line in lines if line.startswith("continuation at 4h: step ")]
     assert len(steps) == int(ds.continuation_steps.values.ravel()[0])
+    assert any(line.startswith("solve: step 1: softness 0.3 of 0.3") for line in lines)
     softness = [float(line.split("softness ")[1].split(" of")[0]) for line in steps]
     assert softness == sorted(softness) and math.isclose(softness[-1], 0.3, rel_tol=1e-3)
     assert all("Newton iterations, residual" in line for line in steps)
-    assert any(line.startswith("error estimate at 2h: step ") for line in proc.stderr.splitlines())
+    assert any(line.startswith("error estimate at 2h: step ") for line in lines)
 
 
 class Terminal(text_io.StringIO):

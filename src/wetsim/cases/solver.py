@@ -24,7 +24,11 @@ from wetsim.cases.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.cases.validation import ParameterError
 from wetsim.kernels.layer import node_weights
 from wetsim.numerics import geometry
-from wetsim.numerics.continuation import solve_near, solve_with_continuation
+from wetsim.numerics.continuation import (
+    CONTINUATION_START,
+    solve_near,
+    solve_with_continuation,
+)
 from wetsim.physics import continuum, corner, elastic_drop, wedge
 from wetsim.physics.drop import DropProblem
 from wetsim.physics.elastic import ElasticProblem, contact_angles
@@ -48,6 +52,9 @@ FOLLOWS = 0.1
 MAX_REGRIDS = 3
 #: The continuations of a coupled case: the solve, and the error-estimate solves.
 SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
+#: docs/theory.md (N6): the continuation from the rigid state runs at the first of these
+#: multiples of the case's spacing that still resolves the cut-off (:func:`_continued`).
+PREDICTOR_FACTORS = (4, 2)
 #: BLAS threads of a solve.  Its LU factorisations are of a few hundred unknowns, where
 #: OpenBLAS threads cost more than they gain and compete with numba's threads: the LU of
 #: the 751 unknowns of a coupled case took 204 ms on OpenBLAS's two threads against 11 ms
@@ -297,17 +304,46 @@ def _richardson_error(value, coarse_value, coarser_value):
     return step / (2.0 ** order - 1.0), order
 
 
-def _coarser(resolution):
-    """The resolution at four times the spacing, or None where its spacing at the line
+def _coarser(resolution, factor=4):
+    """The resolution at ``factor`` times the spacing, or None where its spacing at the line
     would no longer resolve the cut-off a (above ``DFT_MAX_SPACING``) or a growth ratio
-    would leave its range (a ratio to the fourth power): there the order cannot be
-    observed and the estimate takes order 2."""
-    if 4 * resolution.spacing_at_line > DFT_MAX_SPACING:
+    would leave its range (a ratio to the power ``factor``).  Without the 4h resolution the
+    order cannot be observed and the estimate takes order 2 (:func:`_richardson_error`)."""
+    if factor * resolution.spacing_at_line > DFT_MAX_SPACING:
         return None
     try:
-        return resolution.refined(0.25)
+        return resolution.refined(1.0 / factor)
     except ParameterError:
         return None
+
+
+def _continued(case, deadline, progress):
+    """``(problem, solution, branch)``: the case at its resolution solved from the rigid
+    state (docs/theory.md (N6)); ``branch`` is the continuation whose steps, folds and
+    reach the case reports.
+
+    Above the continuation's first softness the continuation runs at 4 (else 2) times the
+    spacing (:func:`_coarser`), labelled ``continuation at 4h``, and the case's own nodes
+    solve by Newton from its state at the target softness (which falls back to the
+    continuation on them, :func:`wetsim.numerics.continuation.solve_near`).  Where that
+    continuation does not reach the target, the continuation runs on the case's own nodes,
+    so that a status other than ``converged`` is theirs; but for a time limit, which ends
+    the case there."""
+    predictor = next(((factor, coarse) for factor in PREDICTOR_FACTORS
+                      if (coarse := _coarser(case.resolution, factor)) is not None), None)
+    if predictor is not None and case.softness > CONTINUATION_START:
+        factor, coarse = predictor
+        coarse_problem, branch = _elastic_solve(case, coarse, deadline, progress,
+                                                f"continuation at {factor}h")
+        if branch.converged:
+            problem, solution = _elastic_solve(case, case.resolution, deadline, progress,
+                                               SOLVES[0], (coarse_problem, branch.z))
+            return problem, solution, (branch if solution.continuation_steps == 1 else solution)
+        if branch.stop == "time_limit":
+            branch.detail = f"the continuation at {factor} times the spacing"
+            return _elastic_problem(case, case.resolution, None), branch, branch
+    problem, solution = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0])
+    return problem, solution, solution
 
 
 def _error_estimate_solves(solve, resolution, near):
@@ -417,8 +453,8 @@ def solve_dft_elastic(case, deadline=None, progress=None):
     ``label`` one of :data:`SOLVES`.
     """
     start = time.perf_counter()
-    problem, solution = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0])
-    continued, regrids = solution, 0      # the continuation's branch, kept for its counts
+    problem, solution, continued = _continued(case, deadline, progress)
+    regrids = 0
     if solution.converged:
         problem, solution, regrids = _following_the_surface(case, problem, solution, deadline,
                                                             progress)
