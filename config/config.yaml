@@ -177,19 +177,13 @@ studies:
 
 # What accuracy costs in time: each representative case at a ladder of each
 # resolution knob (the others at the default preset) and at every preset.
-# Figure and table accuracy_cost (drawn whenever this section is present).
+# Figure and table accuracy_cost (drawn whenever this section is present).  The default
+# run holds a rigid and an elastic case; config/accuracy.yaml adds the soft end, the
+# wedge and vectorial transmission (snakemake --cores 2 --configfile config/accuracy.yaml).
 convergence:
   cases:
-    flat_tY0.3: {theta_Y: 0.3, gamma_SV: 1.0, substrate: {kind: rigid}}
     flat_tY0.96: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: rigid}}
-    flat_tY2.6: {theta_Y: 2.6, gamma_SV: 1.0, substrate: {kind: rigid}}
-    wedge_tS2.5: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: rigid, theta_S: 2.5}}
     normal_s10: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10, h_over_a: 1000, transmission: normal}}
-    normal_s1000: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 1000, h_over_a: 1000, transmission: normal}}
-    vectorial_s10: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10, h_over_a: 1000, transmission: vectorial}}
-    vectorial_s1000: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 1000, h_over_a: 1000, transmission: vectorial}}
-    normal_s1e4: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10000, h_over_a: 1000, transmission: normal}}
-    vectorial_s1e4: {theta_Y: 0.96, gamma_SV: 1.0, substrate: {kind: elastic, softness: 10000, h_over_a: 1000, transmission: vectorial}}
   # Each ladder halves its step (spacing, ratio - 1, 1/extent, 1/dft_extent) or
   # divides the tolerance by 100 (the tip's floor by 10: it binds only where it lies
   # above a tenth of the tip, a/softness); the reference is extrapolated from its two
@@ -229,6 +223,13 @@ tables:
 # Named targets: snakemake --cores 2 NAME builds a target's studies and every figure and
 # table that reads one of them; default: false keeps them out of the default run.
 targets:
+  paper:
+    description: the paper's Figs. 1, 2 and 4 and their tables
+    studies: [fig1, saturation, fig2, fig4, fig4_dft, fig4_half_space]
+  drops:
+    description: drops on a soft layer, the DFT's and the continuum's (the double transition)
+    studies: [double_transition, double_transition_continuum]
+    default: false
   soft_end:
     description: the vectorial soft end at two scales (24 cases of 17-47 s each on a 2-core host)
     studies: [vectorial_soft_end]

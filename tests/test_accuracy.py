@@ -227,7 +227,7 @@ def test_the_case_reference_is_the_refined_limit_at_the_vectorial_soft_end():
     asymptotic range (theta_L converges at order 0.75, then 1.2; docs/findings.md), so the
     reference carries about half the default's error."""
     label = "vectorial_s10"
-    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "accuracy.yaml").read_text())
     case = case_from_mapping({"model": "dft", **config["convergence"]["cases"][label]})
     coarse, start = solver._elastic_solve(case, case.resolution, None, None, "default")
     problem, fine = solver._elastic_solve(case, case.resolution.refined(4), None, None,

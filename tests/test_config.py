@@ -11,11 +11,11 @@ from pathlib import Path
 import pytest
 import yaml
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
+from snakemake.utils import update_config, validate
 
 from wetsim import outputs
 from wetsim.cases.case import ParameterError, case_from_mapping
-from wetsim.cases.resolution import KNOBS, PRESETS, Resolution, resolution_from
+from wetsim.cases.resolution import KNOBS, PRESETS, Resolution, measured_rows, resolution_from
 from wetsim.studies.grid import (
     FIXED_SUBSTRATE_KEYS,
     RULE_NAMES,
@@ -562,3 +562,27 @@ def test_the_rule_names_a_target_may_not_take_are_the_workflow_s():
                                                  *(ROOT / "workflow" / "rules").glob("*.smk")])
     assert sorted(re.findall(r"^(?:rule|checkpoint) (\w+):", text, re.MULTILINE)) == sorted(
         RULE_NAMES)
+
+
+def test_the_default_run_holds_what_the_user_asked_for_and_the_paper_is_a_target():
+    """Issue 26's tiers: the default run keeps the paper's studies, the hard cases and what
+    accuracy costs in time (a rigid and an elastic case on every ladder); the target
+    ``paper`` is Figs. 1, 2 and 4 with their tables; config/accuracy.yaml, merged as
+    Snakemake merges a --configfile, adds the shipped study's other representative cases
+    on the same ladders."""
+    targets = expand_targets(DEFAULT)
+    studies = default_studies(DEFAULT, targets)
+    paper = set(targets["paper"].studies)
+    assert paper == {"fig1", "saturation", "fig2", "fig4", "fig4_dft", "fig4_half_space"}
+    assert paper | {"hard_cases_wetting", "hard_cases_nonwetting"} <= set(studies)
+    assert {"double_transition", "vectorial_soft_end"}.isdisjoint(studies)
+    kinds = {case_from_mapping({"model": "dft", **case}).kind
+             for case in DEFAULT["convergence"]["cases"].values()}
+    assert {"rigid", "normal"} <= kinds
+    full = yaml.safe_load((ROOT / "config" / "accuracy.yaml").read_text())
+    merged = copy.deepcopy(DEFAULT)
+    update_config(merged, full)
+    assert set(DEFAULT["convergence"]["cases"]) < set(merged["convergence"]["cases"])
+    assert set(merged["convergence"]["cases"]) == set(
+        row["label"] for row in measured_rows())          # the shipped table's cases
+    assert merged["convergence"]["ladders"] == DEFAULT["convergence"]["ladders"]
