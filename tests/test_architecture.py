@@ -81,13 +81,14 @@ def test_snakefmt_passes_on_the_workflow():
 
 def test_a_dft_case_job_imports_no_library_it_does_not_use():
     """A DFT case's job (workflow/scripts/solve_case.py) pays for every import at its start:
-    the datasets' xarray and pandas, the figures' matplotlib and the analytic model's
-    root finders (scipy.optimize) are not among them."""
+    the datasets' xarray and pandas, the figures' matplotlib, the analytic model's
+    root finders (scipy.optimize) and special functions (scipy.special: the layer's tables
+    take math's erf) are not among them."""
     script = (ROOT / "workflow" / "scripts" / "solve_case.py").read_text()
     imports = "\n".join(line for line in script.splitlines()
                         if line.startswith(("import ", "from ")))
     probe = imports + ("\nimport sys\nprint(' '.join(m for m in ('xarray', 'pandas', "
-                       "'matplotlib', 'scipy.optimize') if m in sys.modules))")
+                       "'matplotlib', 'scipy.optimize', 'scipy.special') if m in sys.modules))")
     result = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
                             check=True)
     assert result.stdout.split() == []

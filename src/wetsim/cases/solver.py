@@ -322,25 +322,33 @@ def _continued(case, deadline, progress):
     state (docs/theory.md (N6)); ``branch`` is the continuation whose steps, folds and
     reach the case reports.
 
-    Above the continuation's first softness the continuation runs at 4 (else 2) times the
-    spacing (:func:`_coarser`), labelled ``continuation at 4h``, and the case's own nodes
-    solve by Newton from its state at the target softness (which falls back to the
-    continuation on them, :func:`wetsim.numerics.continuation.solve_near`).  Where that
-    continuation does not reach the target, the continuation runs on the case's own nodes,
-    so that a status other than ``converged`` is theirs; but for a time limit, which ends
-    the case there."""
-    predictor = next(((factor, coarse) for factor in PREDICTOR_FACTORS
-                      if (coarse := _coarser(case.resolution, factor)) is not None), None)
-    if predictor is not None and case.softness > CONTINUATION_START:
-        factor, coarse = predictor
-        coarse_problem, branch = _elastic_solve(case, coarse, deadline, progress,
-                                                f"continuation at {factor}h")
+    Above the continuation's first softness the continuation runs at the first of
+    :data:`PREDICTOR_FACTORS` times the spacing that resolves the cut-off
+    (:func:`_coarser`; labelled ``continuation at 4h``), Newton solves at each finer factor
+    from the last state (``newton at 2h``; one that fails is passed over), and the case's
+    own nodes solve by Newton from the last state at the target softness (falling back to
+    the continuation on them, :func:`wetsim.numerics.continuation.solve_near`).  Where the
+    coarse continuation does not reach the target, the continuation runs on the case's own
+    nodes, so that a status other than ``converged`` is theirs; but for a time limit, which
+    ends the case there."""
+    factors = [factor for factor in PREDICTOR_FACTORS
+               if _coarser(case.resolution, factor) is not None]
+    if factors and case.softness > CONTINUATION_START:
+        first, *finer = factors
+        coarse_problem, branch = _elastic_solve(case, _coarser(case.resolution, first),
+                                                deadline, progress, f"continuation at {first}h")
         if branch.converged:
+            near = (coarse_problem, branch.z)
+            for factor in finer:
+                step = _elastic_solve(case, _coarser(case.resolution, factor), deadline,
+                                      progress, f"newton at {factor}h", near, fallback=False)
+                if step[1].converged:
+                    near = (step[0], step[1].z)
             problem, solution = _elastic_solve(case, case.resolution, deadline, progress,
-                                               SOLVES[0], (coarse_problem, branch.z))
+                                               SOLVES[0], near)
             return problem, solution, (branch if solution.continuation_steps == 1 else solution)
         if branch.stop == "time_limit":
-            branch.detail = f"the continuation at {factor} times the spacing"
+            branch.detail = f"the continuation at {first} times the spacing"
             return _elastic_problem(case, case.resolution, None), branch, branch
     problem, solution = _elastic_solve(case, case.resolution, deadline, progress, SOLVES[0])
     return problem, solution, solution
@@ -637,16 +645,17 @@ def _elastic_problem(case, resolution, along=None):
 
 
 def _elastic_solve(case, resolution, deadline, progress, label, near=None, along=None,
-                   problem=None):
+                   problem=None, fallback=True):
     """``(problem, solution)`` of ``case`` at ``resolution`` (its nodes along ``along``, if
     given; ``problem``, if given, is that problem already built): by continuation from the
     rigid state, or, given ``near = (problem, z)`` (its solution at another resolution), by
-    Newton from that state (:func:`wetsim.numerics.continuation.solve_near`)."""
+    Newton from that state (:func:`wetsim.numerics.continuation.solve_near`, falling back
+    to the continuation unless ``fallback`` is False)."""
     problem = problem or _elastic_problem(case, resolution, along)
     report = None if progress is None else (lambda step: progress(label, step))
     if near is not None:
         return problem, solve_near(problem, case.softness, *near, deadline=deadline,
-                                   progress=report)
+                                   progress=report, fallback=fallback)
     return problem, solve_with_continuation(problem, case.softness, deadline=deadline,
                                             progress=report)
 

@@ -74,12 +74,15 @@ integral of each hat against the Green's function:
 """
 
 import functools
+import hashlib
 import math
+import os
+import tempfile
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from numba import prange
-from scipy import special
 
 from wetsim.kernels.jit import jit, jit_parallel
 
@@ -203,6 +206,12 @@ def fourier_kernel(k, h_over_a):
 # ---------------------------------------------------------------------------
 
 
+#: erf and erfc elementwise (math's: the tabulation needs a few hundred values, and a case's
+#: job then imports no scipy.special).
+_erf = np.vectorize(math.erf, otypes=[float])
+_erfc = np.vectorize(math.erfc, otypes=[float])
+
+
 def _remainder_spectra(s):
     """R_xx, R_zz (kernel minus (3/2) erf(s)/s) and sigma = 3 s/D, in s = k h."""
     s = np.asarray(s, dtype=float)
@@ -211,12 +220,12 @@ def _remainder_spectra(s):
     inv = 1.0 / np.where(pos, s, 1.0)
     e = np.exp(-2.0 * s)
     # direct form for s <= 1, difference form (no cancellation) for s > 1
-    erf_over = np.where(pos, special.erf(s) * inv, 2.0 / math.sqrt(math.pi))
+    erf_over = np.where(pos, _erf(s) * inv, 2.0 / math.sqrt(math.pi))
     k_xx = np.where(pos, 1.5 * n_xx / dn * inv, 3.0)
     k_zz = np.where(pos, 1.5 * n_zz / dn * inv, 0.0)
     r_xx_d = k_xx - 1.5 * erf_over
     r_zz_d = k_zz - 1.5 * erf_over
-    erfc_term = 1.5 * special.erfc(s) * inv
+    erfc_term = 1.5 * _erfc(s) * inv
     r_xx_f = -3.0 * inv * e * (1.0 + e - 2.0 * s + 2.0 * s * s) / dn + erfc_term
     r_zz_f = -3.0 * inv * e * (1.0 + e + 2.0 * s + 2.0 * s * s) / dn + erfc_term
     far = s > 1.0
@@ -291,7 +300,32 @@ def _quintic_coefficients(f, d, dxi):
 
 @functools.lru_cache(maxsize=1)
 def _tables():
-    """(coef (9, n_int, 6), ext (9, 2)) with ext = value and slope at XIMAX."""
+    """(coef (9, n_int, 6), ext (9, 2)) with ext = value and slope at XIMAX
+    (:func:`_computed_tables`), kept on disk beside the compiled kernels: a case's job
+    loads them instead of computing them (0.2-0.3 s).  The file's name holds a hash of this
+    module's source and numpy's version, so a change of either computes them anew; where
+    the folder cannot be written they are computed in every process."""
+    key = hashlib.sha256(Path(__file__).read_bytes() + np.__version__.encode()).hexdigest()
+    path = Path(__file__).with_name("__pycache__") / f"layer_tables.{key[:16]}.npz"
+    try:
+        with np.load(path) as stored:
+            return stored["coef"], stored["ext"]
+    except (OSError, KeyError, ValueError):
+        pass
+    coef, ext = _computed_tables()
+    try:
+        path.parent.mkdir(exist_ok=True)
+        handle, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        with os.fdopen(handle, "wb") as file:
+            np.savez(file, coef=coef, ext=ext)
+        os.replace(tmp, path)        # whole or absent, whatever job writes it at once
+    except OSError:
+        pass
+    return coef, ext
+
+
+def _computed_tables():
+    """The quintic Hermite tables of the 9 smooth parts (:func:`_spectral_values`)."""
     n = int(round(_XIMAX / _DXI))
     xi = _DXI * np.arange(n + 1)
     v = _spectral_values(xi)

@@ -242,13 +242,15 @@ def solve_with_continuation(problem, target_softness, z_start=None, deadline=Non
     return solution
 
 
-def solve_near(problem, target_softness, other, z_other, deadline=None, progress=None):
+def solve_near(problem, target_softness, other, z_other, deadline=None, progress=None,
+               fallback=True):
     """Solve at ``target_softness`` from the solution ``z_other`` of ``other``, the same
     case at another resolution (:meth:`wetsim.physics.elastic.ElasticProblem.sampled`).
 
     One natural step at the target softness from the sampled state; if its
     Newton does not converge, :func:`solve_with_continuation` from the rigid
-    state.  Returns the solution as :func:`solve_with_continuation` does (one
+    state (unless ``fallback`` is False: then that Newton's solution, not converged).
+    Returns the solution as :func:`solve_with_continuation` does (one
     continuation step when the first Newton converged; ``interfaces_cross`` when
     that state has no meaning).
     """
@@ -262,9 +264,12 @@ def solve_near(problem, target_softness, other, z_other, deadline=None, progress
         progress(ContinuationStep(1, target_softness, target_softness, solution.iterations,
                                   solution.residual, solution.converged,
                                   time.perf_counter() - start))
-    if not solution.converged:
+    if not solution.converged and fallback:
         return solve_with_continuation(problem, target_softness, deadline=deadline,
                                        progress=progress)
+    if not solution.converged:
+        solution.continuation_steps = 1
+        return solution
     overlap = problem.overlap(y[:-1])
     if overlap:                     # the one state found has no meaning: none reached
         solution.converged, solution.stop = False, "interfaces_cross"
