@@ -5,6 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from wetsim.cases import solver
+from wetsim.cases.case import case_from_mapping
 from wetsim.cases.resolution import PRESETS
 from wetsim.kernels.layer import node_weights
 from wetsim.numerics.continuation import solve_near, solve_with_continuation
@@ -167,3 +169,27 @@ def test_the_line_height_costs_no_digits(transmission, horizontal_displacement):
     assert np.array_equal(problem.traction_at(z), problem.traction_at(moved))
     assert np.max(np.abs(residual_moved[ni:] - residual[ni:] - 1e4 / problem.softness)) < 1e-11
     assert np.allclose(problem.split(moved)[1] - problem.split(z)[1], 1e4, rtol=0, atol=1e-11)
+
+
+@pytest.mark.parametrize("transmission", ["normal", "vectorial"])
+def test_the_continuation_on_coarser_nodes_finds_the_case_s_own_solution(transmission):
+    """docs/theory.md (N6): the continuation at 4h, Newton at 2h, then Newton on the case's
+    nodes land on the state that the continuation on the case's own nodes finds, to the
+    tolerance, and the case reports the coarse branch's steps."""
+    case = case_from_mapping({"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+                              "resolution": "fast",
+                              "substrate": {"kind": "elastic", "softness": 30.0, "h_over_a": 100,
+                                            "transmission": transmission}})
+    labels = []
+    problem, solution, branch = solver._continued(case, None, lambda label, step:
+                                                  labels.append(label))
+    own, by_continuation = solver._elastic_solve(case, case.resolution, None, None, "solve")
+    assert solution.converged and by_continuation.continuation_steps > 3
+    assert labels[0] == "continuation at 4h" and "newton at 2h" in labels
+    assert branch.continuation_steps == labels.count("continuation at 4h")
+    assert np.array_equal(problem.x, own.x)
+    # both stop where max |R| < tolerance; R_S = u / softness - G t, so u is known to
+    # about softness * tolerance (3e-8 a here, of a ridge of 15 a)
+    tolerance = case.resolution.tolerance
+    assert np.max(np.abs(solution.angles - by_continuation.angles)) < 10 * tolerance
+    assert np.max(np.abs(solution.u - by_continuation.u)) < 10 * case.softness * tolerance
