@@ -331,21 +331,23 @@ def _continued(case, deadline, progress):
     coarse continuation does not reach the target, the continuation runs on the case's own
     nodes, so that a status other than ``converged`` is theirs; but for a time limit, which
     ends the case there."""
-    factors = [factor for factor in PREDICTOR_FACTORS
-               if _coarser(case.resolution, factor) is not None]
-    if factors and case.softness > CONTINUATION_START:
-        first, *finer = factors
-        coarse_problem, branch = _elastic_solve(case, _coarser(case.resolution, first),
-                                                deadline, progress, f"continuation at {first}h")
+    coarser = [(factor, resolution) for factor in PREDICTOR_FACTORS
+               if (resolution := _coarser(case.resolution, factor)) is not None]
+    if coarser and case.softness > CONTINUATION_START:
+        (first, resolution), *finer = coarser
+        coarse_problem, branch = _elastic_solve(case, resolution, deadline, progress,
+                                                f"continuation at {first}h")
         if branch.converged:
             near = (coarse_problem, branch.z)
-            for factor in finer:
-                step = _elastic_solve(case, _coarser(case.resolution, factor), deadline,
-                                      progress, f"newton at {factor}h", near, fallback=False)
+            for factor, resolution in finer:
+                step = _elastic_solve(case, resolution, deadline, progress,
+                                      f"newton at {factor}h", near, fallback=False)
                 if step[1].converged:
                     near = (step[0], step[1].z)
             problem, solution = _elastic_solve(case, case.resolution, deadline, progress,
                                                SOLVES[0], near)
+            # one step: Newton from the coarse state converged; more: it fell back to the
+            # continuation on the case's nodes, whose branch the case then reports
             return problem, solution, (branch if solution.continuation_steps == 1 else solution)
         if branch.stop == "time_limit":
             branch.detail = f"the continuation at {first} times the spacing"

@@ -164,7 +164,7 @@ METADATA = {
                           "a point force moves the surface at 10 interface extents by "
                           "nothing; below 0 where the tension spreads the load beyond)"),
     "continuation_steps": ("1", "steps of the continuation in softness (at 4 times the "
-                                "spacing, docs/theory.md (N6))"),
+                                "spacing where it ran there, docs/theory.md (N6))"),
     "continuation_folds": ("1", "turning points of the solution branch passed by the "
                            "continuation (> 0: several solutions at some softness on the way)"),
     "solid_regrids": ("1", "times the solid's nodes were re-placed along the solved deformed "
