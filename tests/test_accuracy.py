@@ -70,6 +70,25 @@ def test_coupled_estimates_of_theta_L_and_theta_S_are_within_3x_of_the_true_erro
             results["fast"].values[f"{name}_error"])
 
 
+def test_the_estimate_of_a_short_dft_region_covers_its_truncation():
+    """docs/theory.md (M4b): with the DFT stress cut at 1.5 a, the angles' error is the
+    truncation (1e-3 rad, a hundred times the spacing's at the default spacing), which a
+    refinement of the spacing cannot see; the case's estimate is within a factor 3 of its
+    distance to the same nodes' solve with the DFT region out to 12 a, whose own
+    truncation is below 3e-5 rad (the dft_extent ladders: steps of 1e-4 and 1e-5 from 3 to 6
+    and 6 to 12 a)."""
+    mapping = {"model": "dft", "theta_Y": 0.96, "gamma_SV": 1.0,
+               "substrate": {"kind": "elastic", "softness": 10.0, "h_over_a": 1000}}
+    short, long = (solve_case(case_from_mapping({**mapping, "resolution": {"dft_extent": d}}))
+                   for d in (1.5, 12.0))
+    assert short.converged and long.converged
+    for name in ("theta_L", "theta_S"):
+        truncation = abs(short.values[name] - long.values[name])
+        assert truncation > 3e-4, name                      # the truncation to be found
+        assert 1 / 3 < short.values[f"{name}_error"] / truncation < 3, (
+            name, short.values[f"{name}_error"], truncation)
+
+
 def test_extrapolation_recovers_a_closed_form_limit():
     """f(h) = 1 + 3 h^2 - 5 h^3: the order is observed from three rungs and the limit found."""
     steps = [0.04, 0.02, 0.01, 0.005]

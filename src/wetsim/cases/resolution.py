@@ -44,6 +44,8 @@ DFT_MAX_SPACING = 0.25
 #: down to ``solid_spacing_at_line`` (docs/theory.md section 7.2.1); 1 a or more leaves every
 #: tip to ``spacing_at_line`` (the nodes of wetsim 0.6.0).
 TIP_RESOLVED = 0.5
+#: The allowed range of ``dft_extent`` (a): at least the cut-off a, at most 100 a.
+DFT_EXTENT_RANGE = (1.0, 100.0)
 
 
 @dataclass(frozen=True)
@@ -68,14 +70,15 @@ class Resolution:
             "core": 0.0 <= self.core < self.extent,
             "extent": 10.0 <= self.extent <= 1e8,
             "tolerance": 0.0 < self.tolerance < 1e-3,
-            "dft_extent": 1.0 <= self.dft_extent <= 100.0,
+            "dft_extent": DFT_EXTENT_RANGE[0] <= self.dft_extent <= DFT_EXTENT_RANGE[1],
             "max_iterations": isinstance(self.max_iterations, int) and self.max_iterations >= 1,
             "solid_spacing_at_line": 0.0 < self.solid_spacing_at_line < math.inf,
         }
         allowed = {"spacing_at_line": "(0, 1]", "growth_ratio": "[1, 4]",
                    "solid_growth_ratio": "(1, 4]",
                    "core": "[0, extent)", "extent": "[10, 1e8]", "tolerance": "(0, 1e-3)",
-                   "dft_extent": "[1, 100]", "max_iterations": "integer >= 1",
+                   "dft_extent": "[{:g}, {:g}]".format(*DFT_EXTENT_RANGE),
+                   "max_iterations": "integer >= 1",
                    "solid_spacing_at_line": "(0, inf)"}
         for name, ok in checks.items():
             if not ok:

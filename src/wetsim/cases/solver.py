@@ -13,13 +13,13 @@ import functools
 import math
 import time
 import traceback
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from threadpoolctl import ThreadpoolController
 
 from wetsim.cases.case import Case
-from wetsim.cases.resolution import DFT_MAX_SPACING
+from wetsim.cases.resolution import DFT_EXTENT_RANGE, DFT_MAX_SPACING
 from wetsim.cases.status import LINEAR_ELASTICITY_LIMIT, STATUSES
 from wetsim.cases.validation import ParameterError
 from wetsim.kernels.layer import node_weights
@@ -45,13 +45,19 @@ from wetsim.physics.stress import surface_force
 #: says the 4h solve is pre-asymptotic, not that the angles converge that slowly.
 DFT_ORDER = 2.0
 MIN_ORDER = 1.0
+#: docs/theory.md (M4b): the order in 1/dft_extent at which the DFT region's truncation
+#: error falls, for the error estimate of an elastic case.  The dft_extent ladders of the
+#: accuracy-cost study observe 1.1-5 between 3, 6 and 12 a (mostly 2-3.9); 2 makes the
+#: estimate of the truncation no smaller than with a higher order.
+TRUNCATION_ORDER = 2.0
 #: docs/theory.md (M3e): a coupled case's solid nodes are re-placed along its solved surface
 #: until its segments there are within a factor 1 + FOLLOWS of the rule's spacing, at most
 #: MAX_REGRIDS times.
 FOLLOWS = 0.1
 MAX_REGRIDS = 3
 #: The continuations of a coupled case: the solve, and the error-estimate solves.
-SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h")
+SOLVES = ("solve", "error estimate at 2h", "error estimate at 4h",
+          "error estimate at 2h, other dft_extent")
 #: docs/theory.md (N6): the continuation from the rigid state runs at the first of these
 #: multiples of the case's spacing that still resolves the cut-off (:func:`_continued`).
 PREDICTOR_FACTORS = (4, 2)
@@ -289,19 +295,47 @@ def _rigid_interface(case, resolution, deadline, near=None):
     return problem, problem.solve(start, deadline)
 
 
-def _richardson_error(value, coarse_value, coarser_value):
-    """``(error, order)``: discretisation error of ``value`` from solves at 2 and 4 times the
-    spacing (docs/theory.md section 7.3).
+def _richardson_correction(value, coarse_value, coarser_value):
+    """``(correction, order)``: the signed Richardson correction of ``value`` from solves at
+    2 and 4 times the spacing, the limit of zero spacing less ``value`` (docs/theory.md (M4)).
 
-    error = |f_h - f_2h| / (2^p - 1), with the order p = log2(|f_2h - f_4h| / |f_h - f_2h|)
-    kept in [MIN_ORDER, DFT_ORDER]; p = DFT_ORDER when the 4h solve has no value (NaN).
+    correction = (f_h - f_2h) / (2^p - 1), with the order p = log2(|f_2h - f_4h| /
+    |f_h - f_2h|) kept in [MIN_ORDER, DFT_ORDER]; p = DFT_ORDER when the 4h solve has no
+    value (NaN).
     """
-    step, coarse_step = abs(value - coarse_value), abs(coarse_value - coarser_value)
+    step, coarse_step = value - coarse_value, abs(coarse_value - coarser_value)
     order = DFT_ORDER
-    if step > 0 and math.isfinite(coarse_step):
-        observed = math.log2(coarse_step / step) if coarse_step > 0 else -math.inf
+    if step != 0 and math.isfinite(coarse_step):
+        observed = math.log2(coarse_step / abs(step)) if coarse_step > 0 else -math.inf
         order = min(DFT_ORDER, max(MIN_ORDER, observed))
     return step / (2.0 ** order - 1.0), order
+
+
+def _richardson_error(value, coarse_value, coarser_value):
+    """``(error, order)``: discretisation error of ``value`` from solves at 2 and 4 times the
+    spacing, the size of its correction (:func:`_richardson_correction`, docs/theory.md
+    (M4))."""
+    correction, order = _richardson_correction(value, coarse_value, coarser_value)
+    return abs(correction), order
+
+
+def _truncated_dft_extent(dft_extent):
+    """The DFT extent of an elastic wedge's truncation estimate (docs/theory.md (M4b)): twice
+    the case's, or half of it where twice would leave ``DFT_EXTENT_RANGE``."""
+    twice = 2.0 * dft_extent
+    return twice if twice <= DFT_EXTENT_RANGE[1] else dft_extent / 2.0
+
+
+def _estimated_error(value, coarse_value, coarser_value, truncated_value, extent_ratio):
+    """``(error, order)``: the error of an elastic wedge's ``value`` from its spacing and from
+    the truncation of its DFT region, docs/theory.md (M4b): the size of the sum of the
+    signed corrections, Richardson's in the spacing (:func:`_richardson_correction`) and
+    (f_2h - f'_2h) / (r^q - 1) in 1/dft_extent, with ``truncated_value`` = f'_2h the value at
+    twice the spacing and dft_extent / r (``extent_ratio`` = r, 1/2 where f' extends the DFT
+    region to twice the case's), q = TRUNCATION_ORDER."""
+    correction, order = _richardson_correction(value, coarse_value, coarser_value)
+    truncation = (coarse_value - truncated_value) / (extent_ratio ** TRUNCATION_ORDER - 1.0)
+    return abs(correction + truncation), order
 
 
 def _coarser(resolution, factor=4):
@@ -378,10 +412,14 @@ def _solved_with_estimates(solve, case, deadline):
     return problem, solution, coarse, coarser
 
 
-def _status(solution, coarse, resolution, what):
-    """``(status, reason)`` of a case from its solve and its error-estimate solve."""
-    for label, result in (("", solution), ("the error-estimate solve at twice the spacing: ",
-                                           coarse)):
+def _status(solution, coarse, resolution, what, truncated=None):
+    """``(status, reason)`` of a case from its solve and its error-estimate solves: at twice
+    the spacing (``coarse``) and, on an elastic wedge, at another DFT extent (``truncated``,
+    docs/theory.md (M4b))."""
+    for label, result in (("", solution),
+                          ("the error-estimate solve at twice the spacing: ", coarse),
+                          ("the error-estimate solve at twice the spacing and another DFT "
+                           "extent: ", truncated)):
         if result is not None and result.stop != "converged":
             detail = getattr(result, "detail", "")
             reason = (f"{label}{result.stop}: {detail + '; ' if detail else ''}{what(result)}, "
@@ -488,12 +526,22 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                           resolution=describe, status=status, reason=reason)
     near = (problem, solution.z)
     along = problem.surface_arclengths(solution.u) if regrids else None
-    coarse, coarser = _error_estimate_solves(
-        lambda resolution, near, label: _elastic_solve(case, resolution, deadline, progress, label,
-                                                       near, along),
-        case.resolution, near)
-    measure = _elastic_drop_values if case.drop is not None else _elastic_wedge_values
-    values, profiles = measure(case, problem, solution, coarse, coarser)
+
+    def estimate_solve(resolution, near, label):
+        return _elastic_solve(case, resolution, deadline, progress, label, near, along)
+
+    coarse, coarser = _error_estimate_solves(estimate_solve, case.resolution, near)
+    truncated = (None, None)
+    if case.drop is None and coarse[1].converged:
+        truncated = estimate_solve(
+            replace(coarse[0].resolution,
+                    dft_extent=_truncated_dft_extent(case.resolution.dft_extent)),
+            (coarse[0], coarse[1].z), SOLVES[3])
+    if case.drop is None:
+        values, profiles = _elastic_wedge_values(case, problem, solution, coarse, coarser,
+                                                 truncated)
+    else:
+        values, profiles = _elastic_drop_values(case, problem, solution, coarse, coarser)
     gradient = problem.displacement_gradient(solution.u)
     values.update(max_displacement_gradient=gradient,
                   continuation_steps=continued.continuation_steps,
@@ -505,7 +553,8 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                              else problem.x),
                     u_x=("solid", solution.u[:, 0]), u_z=("solid", solution.u[:, 1]),
                     t_x=("solid", traction[:, 0]), t_z=("solid", traction[:, 1]))
-    status, reason = _status(solution, coarse[1], case.resolution, branch_reached)
+    status, reason = _status(solution, coarse[1], case.resolution, branch_reached,
+                             truncated[1])
     notes = []
     if case.drop is None:
         compared, continuum_profile, note = _continuum_comparison(
@@ -523,10 +572,12 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                       profiles=profiles, status=status, reason=reason, warning=warning)
 
 
-def _elastic_wedge_values(case, problem, solution, coarse, coarser):
+def _elastic_wedge_values(case, problem, solution, coarse, coarser, truncated):
     """The values and interface profiles of a coupled wedge: the angles at
-    ``measure_distance`` and at the corner scale, the forces, the ridge, their errors from
-    the ``(problem, solution)`` pairs ``coarse`` and ``coarser``."""
+    ``measure_distance`` and at the corner scale, the forces, the ridge, their errors
+    (:func:`_estimated_error`) from the ``(problem, solution)`` pairs ``coarse`` and
+    ``coarser`` (2 and 4 times the spacing) and ``truncated`` (twice the spacing, another
+    DFT extent)."""
     ell = case.measure_distance
     theta_L, theta_S, theta_SL, theta_SV = contact_angles(problem, solution, ell)
     corner = contact_angles(problem, solution, CORNER_DISTANCE, CORNER_DISTANCE / 2)
@@ -553,9 +604,10 @@ def _elastic_wedge_values(case, problem, solution, coarse, coarser):
                 problem.surface(result.u)[problem.c, 1],
                 *contact_angles(problem, result, CORNER_DISTANCE, CORNER_DISTANCE / 2)[:2])
 
-    estimates = [_richardson_error(*triple) for triple in zip(
+    extent_ratio = case.resolution.dft_extent / _truncated_dft_extent(case.resolution.dft_extent)
+    estimates = [_estimated_error(*solves, extent_ratio) for solves in zip(
         (theta_L, theta_S, values["ridge_height"], *corner[:2]),
-        measured(*coarse), measured(*coarser))]
+        measured(*coarse), measured(*coarser), measured(*truncated))]
     values.update(theta_L_error=estimates[0][0], theta_L_order=estimates[0][1],
                   theta_S_error=estimates[1][0], ridge_height_error=estimates[2][0],
                   theta_L_at_corner_error=estimates[3][0],

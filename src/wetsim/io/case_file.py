@@ -121,13 +121,17 @@ METADATA = {
     "dry_curved_length": ("1", "liquid lens: arclength beyond which the substrate-vapour "
                           "interface turns less than 1e-3 rad from its far ray / a"),
     "theta_L_error": ("rad", "estimated discretisation error of theta_L (Richardson from "
-                      "2 and 4 times the spacing)"),
+                      "2 and 4 times the spacing; on an elastic wedge with the "
+                      "truncation of its DFT region, docs/theory.md (M4b))"),
     "theta_L_order": ("1", "order of convergence of theta_L that its error estimate uses "
                       f"(observed, kept in [{MIN_ORDER:g}, {DFT_ORDER:g}])"),
     "theta_S_error": ("rad", "estimated discretisation error of theta_S (Richardson from "
-                      "2 and 4 times the spacing)"),
+                      "2 and 4 times the spacing; on an elastic wedge with the "
+                      "truncation of its DFT region, docs/theory.md (M4b))"),
     "ridge_height_error": ("1", "estimated discretisation error of the ridge height / a "
-                           "(Richardson from 2 and 4 times the spacing)"),
+                           "(Richardson from 2 and 4 times the spacing; on an elastic "
+                           "wedge with the truncation of its DFT region, docs/theory.md "
+                           "(M4b))"),
     "softness_reached": ("1", "last softness of the continuation's branch (the target if "
                          "converged)"),
     "measure_distance": ("1", "arclength of the chords that define the angles / a"),
@@ -150,9 +154,13 @@ METADATA = {
     "corner_distance": ("1", "outer arclength of the chords of the angles at the corner "
                         "scale (the chords start at half of it) / a"),
     "theta_L_at_corner_error": ("rad", "estimated discretisation error of theta_L_at_corner "
-                                "(Richardson from 2 and 4 times the spacing)"),
+                                "(Richardson from 2 and 4 times the spacing; on an elastic "
+                                "wedge with the truncation of its DFT region, "
+                                "docs/theory.md (M4b))"),
     "theta_S_at_corner_error": ("rad", "estimated discretisation error of theta_S_at_corner "
-                                "(Richardson from 2 and 4 times the spacing)"),
+                                "(Richardson from 2 and 4 times the spacing; on an elastic "
+                                "wedge with the truncation of its DFT region, "
+                                "docs/theory.md (M4b))"),
     "max_displacement_gradient": ("1", "largest |du_x/dx|, |du_z/dx| on the surface: linear "
                                   "elasticity assumes it small"),
     **{f"continuum_mismatch_{d:g}a": (
