@@ -20,7 +20,7 @@ kernels in each (skipped when ``OPENBLAS_NUM_THREADS`` is set).
 
 Writes ``profile_coupled.md`` (tables and the ranked opportunities) and
 ``profile_coupled.json`` (every number); with ``OPENBLAS_NUM_THREADS=n`` set,
-``profile_coupled_openblas<n>.*``; ``--quick``: the 'fast' preset, normal softness 10
+``profile_coupled_openblas<n>.*``; ``--quick``: the 'fast' preset, normal softness 1
 only, one child of each of two thread settings, ``profile_coupled_quick.*``.  No numerics of
 wetsim are changed; the tracer only wraps functions of this process.
 """
@@ -857,10 +857,10 @@ def main(argv=None):
                                 "anyway when OPENBLAS_NUM_THREADS is set)")
     args = arguments.parse_args(argv)
     resolution = "fast" if args.quick else "default"
-    cases = CASES[:1] if args.quick else CASES
+    cases = [("normal", 1.0)] if args.quick else CASES
     thread_cases = THREAD_CASES
     if args.quick:
-        thread_cases = (("normal", 10.0, 1, ("default", "OPENBLAS_NUM_THREADS=1")),)
+        thread_cases = (("normal", 1.0, 1, ("default", "OPENBLAS_NUM_THREADS=1")),)
 
     load_before = list(os.getloadavg())
     solver.solve_case(make_case("normal", 1.0, "fast"))     # load / compile the numba cache

@@ -34,12 +34,12 @@ TINY = {
                      "resolution": "fast",
                      "substrate": {"kind": "elastic", "softness": [0.1, 3.0], "h_over_a": [100],
                                    "transmission": ["normal"]}},
-        # a case that runs out of time beside one that cannot: the coupled solve at the
-        # accurate preset, vectorial, softness 1e4, takes minutes (264 s on the development
-        # host, accuracy_cost.csv), some hundred times its limit, so that no machine
-        # finishes it in time; the solver stops at the first check after 1 s
+        # a case that fails beside one that cannot: one Newton iteration does not solve the
+        # coupled problem at its first softness, on any machine (a budget of work, where a
+        # time limit would be a race with the machine's speed); its time limit reaches the
+        # job (its log says it)
         "hard": {"models": ["analytic", "dft"], "theta_Y": [0.96], "gamma_SV": [1.0],
-                 "resolution": "accurate", "time_limit": 1,
+                 "resolution": {"max_iterations": 1}, "time_limit": 7,
                  "substrate": {"kind": "elastic", "softness": [10000.0], "h_over_a": [1000],
                                "transmission": ["vectorial"]}},
     },
@@ -211,10 +211,12 @@ def test_every_case_job_records_its_time_and_memory(workdir):
         assert "s" in header and "max_rss" in header
 
 
-def test_a_case_out_of_time_is_a_file_and_a_row_not_a_stopped_study(workdir):
+def test_a_failed_case_is_a_file_and_a_row_not_a_stopped_study(workdir):
     rows = read_csv(workdir / "results" / "tables" / "hard_cases.csv")
     status = {r["model"]: r["status"] for r in rows}
-    assert status == {"analytic": "converged", "dft": "time_limit"}
+    assert status == {"analytic": "converged", "dft": "max_iterations"}
+    (log,) = (workdir / "results" / "logs" / "cases").glob("dft_*_s10000_*.log")
+    assert log.read_text().startswith("time limit: 7 s\n")   # the study's, not the default
     ds = netcdf.open_study(workdir / "results" / "datasets" / "hard.nc")
     assert "not solved where converged = 0" in ds.theta_L.attrs["comment"]
     assert np.isnan(ds.theta_L.sel(model="dft")).all()

@@ -11,7 +11,8 @@ from wetsim.kernels.jit import set_threads
 sys.stdout = sys.stderr = open(snakemake.log[0], "w", buffering=1)  # noqa: F821 (snakemake object)
 set_threads(snakemake.threads)  # noqa: F821
 case = case_from_mapping(snakemake.params.case)  # noqa: F821
-result = solver.solve_case(case, time_limit=snakemake.resources.time_limit,  # noqa: F821
-                           progress=StepPrinter(sys.stderr))
+time_limit = snakemake.resources.time_limit  # noqa: F821
+print(f"time limit: {time_limit} s")
+result = solver.solve_case(case, time_limit=time_limit, progress=StepPrinter(sys.stderr))
 case_file.write_case(result, snakemake.output[0])  # noqa: F821
 print(result.summary())

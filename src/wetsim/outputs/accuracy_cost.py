@@ -288,11 +288,15 @@ def accuracy_sentence(rows):
     if presets:
         sentences.append(f"Error of theta_L of each preset, worst over the "
                          f"{count(len(labels), 'representative case')}: " + sentence(presets))
-    ratios = [r["estimate_over_error_theta_L"] for r in rows
-              if r["status"] == "converged" and np.isfinite(r["estimate_over_error_theta_L"])]
-    within = sum(1 / 3 <= ratio <= 3 for ratio in ratios)
-    sentences.append(f"The Richardson estimate theta_L_error is within a factor 3 of the error "
-                     f"on {within} of {len(ratios)} rungs.")
+    within = []
+    for name in ("theta_L", "theta_S"):
+        ratios = [r[f"estimate_over_error_{name}"] for r in rows if r["status"] == "converged"
+                  and np.isfinite(r[f"estimate_over_error_{name}"])]
+        if ratios:
+            within.append(f"{name}_error on {sum(1 / 3 <= q <= 3 for q in ratios)} of "
+                          f"{len(ratios)} rungs")
+    sentences.append("The error estimate is within a factor 3 of the error: "
+                     + sentence(within))
     sentences.append(orders_sentence(rows))
     return " ".join(part for part in sentences if part)
 
