@@ -295,28 +295,19 @@ def _rigid_interface(case, resolution, deadline, near=None):
     return problem, problem.solve(start, deadline)
 
 
-def _richardson_correction(value, coarse_value, coarser_value):
-    """``(correction, order)``: the signed Richardson correction of ``value`` from solves at
-    2 and 4 times the spacing, the limit of zero spacing less ``value`` (docs/theory.md (M4)).
-
-    correction = (f_h - f_2h) / (2^p - 1), with the order p = log2(|f_2h - f_4h| /
-    |f_h - f_2h|) kept in [MIN_ORDER, DFT_ORDER]; p = DFT_ORDER when the 4h solve has no
-    value (NaN).
-    """
-    step, coarse_step = value - coarse_value, abs(coarse_value - coarser_value)
-    order = DFT_ORDER
-    if step != 0 and math.isfinite(coarse_step):
-        observed = math.log2(coarse_step / abs(step)) if coarse_step > 0 else -math.inf
-        order = min(DFT_ORDER, max(MIN_ORDER, observed))
-    return step / (2.0 ** order - 1.0), order
-
-
 def _richardson_error(value, coarse_value, coarser_value):
     """``(error, order)``: discretisation error of ``value`` from solves at 2 and 4 times the
-    spacing, the size of its correction (:func:`_richardson_correction`, docs/theory.md
-    (M4))."""
-    correction, order = _richardson_correction(value, coarse_value, coarser_value)
-    return abs(correction), order
+    spacing (docs/theory.md (M4)).
+
+    error = |f_h - f_2h| / (2^p - 1), with the order p = log2(|f_2h - f_4h| / |f_h - f_2h|)
+    kept in [MIN_ORDER, DFT_ORDER]; p = DFT_ORDER when the 4h solve has no value (NaN).
+    """
+    step, coarse_step = abs(value - coarse_value), abs(coarse_value - coarser_value)
+    order = DFT_ORDER
+    if step > 0 and math.isfinite(coarse_step):
+        observed = math.log2(coarse_step / step) if coarse_step > 0 else -math.inf
+        order = min(DFT_ORDER, max(MIN_ORDER, observed))
+    return step / (2.0 ** order - 1.0), order
 
 
 def _truncated_dft_extent(dft_extent):
@@ -328,14 +319,14 @@ def _truncated_dft_extent(dft_extent):
 
 def _estimated_error(value, coarse_value, coarser_value, truncated_value, extent_ratio):
     """``(error, order)``: the error of an elastic wedge's ``value`` from its spacing and from
-    the truncation of its DFT region, docs/theory.md (M4b): the size of the sum of the
-    signed corrections, Richardson's in the spacing (:func:`_richardson_correction`) and
-    (f_2h - f'_2h) / (r^q - 1) in 1/dft_extent, with ``truncated_value`` = f'_2h the value at
-    twice the spacing and dft_extent / r (``extent_ratio`` = r, 1/2 where f' extends the DFT
-    region to twice the case's), q = TRUNCATION_ORDER."""
-    correction, order = _richardson_correction(value, coarse_value, coarser_value)
-    truncation = (coarse_value - truncated_value) / (extent_ratio ** TRUNCATION_ORDER - 1.0)
-    return abs(correction + truncation), order
+    the truncation of its DFT region, docs/theory.md (M4b): the Richardson error in the
+    spacing (:func:`_richardson_error`) plus |f_2h - f'_2h| / |r^q - 1| in 1/dft_extent, with
+    ``truncated_value`` = f'_2h the value at twice the spacing and dft_extent / r
+    (``extent_ratio`` = r, 1/2 where f' extends the DFT region to twice the case's),
+    q = TRUNCATION_ORDER."""
+    spacing, order = _richardson_error(value, coarse_value, coarser_value)
+    truncation = abs(coarse_value - truncated_value) / abs(extent_ratio ** TRUNCATION_ORDER - 1.0)
+    return spacing + truncation, order
 
 
 def _coarser(resolution, factor=4):
