@@ -248,7 +248,7 @@ def test_the_case_reference_is_the_refined_limit_at_the_vectorial_soft_end():
     label = "vectorial_s10"
     config = yaml.safe_load((Path(__file__).parents[1] / "config" / "accuracy.yaml").read_text())
     case = case_from_mapping({"model": "dft", **config["convergence"]["cases"][label]})
-    coarse, start = solver._elastic_solve(case, case.resolution, None, None, "default")
+    coarse, start, _ = solver._continued(case, None, None)
     problem, fine = solver._elastic_solve(case, case.resolution.refined(4), None, None,
                                           "refined", near=(coarse, start.z))
     assert fine.converged

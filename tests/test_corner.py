@@ -11,11 +11,10 @@ import math
 import numpy as np
 import pytest
 
+from wetsim.cases import solver
 from wetsim.cases.case import case_from_mapping
-from wetsim.cases.resolution import PRESETS
 from wetsim.cases.solver import CORNER_DISTANCE, solve_case
 from wetsim.numerics import geometry
-from wetsim.numerics.continuation import solve_with_continuation
 from wetsim.physics import corner, wedge
 from wetsim.physics.elastic import ElasticProblem, contact_angles
 
@@ -83,11 +82,14 @@ def test_normal_soft_limit_is_neumanns_triangle(theta_Y, gamma_SV):
 
 @pytest.fixture(scope="module")
 def vectorial_soft_case():
-    """theta_Y = 1.2 on the half-space at softness 1e3 (elastic length ~ 2e3 a)."""
-    problem = ElasticProblem.wedge(1.2, 1.0, 1e3, math.inf, PRESETS["default"],
-                             transmission="vectorial")
-    solution = solve_with_continuation(problem, 1e3)
-    assert solution.converged
+    """theta_Y = 1.2 on the half-space at softness 1e3 (elastic length ~ 2e3 a), solved on
+    the case's nodes as the solver does (the continuation on coarser nodes, docs/theory.md
+    (N6))."""
+    case = case_from_mapping({"model": "dft", "theta_Y": 1.2, "gamma_SV": 1.0,
+                              "substrate": {"kind": "elastic", "softness": 1e3,
+                                            "h_over_a": math.inf, "transmission": "vectorial"}})
+    problem, solution, _ = solver._continued(case, None, None)
+    assert solution.converged and isinstance(problem, ElasticProblem)
     return problem, solution
 
 

@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from wetsim.cases import solver
 from wetsim.cases.case import case_from_mapping
 from wetsim.cases.resolution import PRESETS
 from wetsim.cases.solver import solve_case, solver_name
@@ -174,9 +175,13 @@ def test_a_study_of_drops_tabulates_young_and_laplace(tmp_path):
 
 @functools.cache
 def solved_elastic_drop(R, softness, preset="fast", h_over_a=1e4):
-    """A converged drop on the layer, solved once per module run (two tests share one)."""
-    problem = elastic_drop(THETA_Y, 1.0, R, softness, h_over_a, PRESETS[preset])
-    solution = solve_with_continuation(problem, softness)
+    """A converged drop on the layer, solved once per module run (two tests share one), as the
+    solver solves it (the continuation on coarser nodes, docs/theory.md (N6))."""
+    case = case_from_mapping({"model": "dft", "theta_Y": THETA_Y, "gamma_SV": 1.0,
+                              "resolution": preset, "drop": {"half_width": R},
+                              "substrate": {"kind": "elastic", "softness": softness,
+                                            "h_over_a": h_over_a}})
+    problem, solution, _ = solver._continued(case, None, None)
     assert solution.converged
     return problem, solution
 
