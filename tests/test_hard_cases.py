@@ -10,6 +10,7 @@ the ``fast`` preset.
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -99,6 +100,26 @@ def test_dft_very_soft_half_space_with_normal_transmission_reaches_neumann():
     theta_L, theta_S = wedge.neumann_angles(theta_Y, gamma_SV)
     assert abs(result.values["theta_L"] - theta_L) < 3 * result.values["theta_L_error"]
     assert theta_S < result.values["theta_S"] < math.pi
+
+
+def test_an_error_estimate_solve_that_fails_fails_the_case(monkeypatch):
+    """docs/theory.md (M4b), section 7.5: the solve at twice the spacing and another DFT
+    extent, given one Newton iteration (which cannot converge), fails, and so does the case,
+    with the reason naming that solve; its results are NaN."""
+    elastic_solve = solver._elastic_solve
+
+    def one_iteration_for_the_truncation(case, resolution, deadline, progress, label, *args,
+                                         **kwargs):
+        if label == solver.SOLVES[3]:
+            resolution = replace(resolution, max_iterations=1)
+        return elastic_solve(case, resolution, deadline, progress, label, *args, **kwargs)
+
+    monkeypatch.setattr(solver, "_elastic_solve", one_iteration_for_the_truncation)
+    result = solve_case(corner("dft", 0.96, 1.0, 1.0, 100, "normal"))
+    assert result.status == "max_iterations" and not result.converged
+    assert result.reason.startswith("the error-estimate solve at twice the spacing and "
+                                    "another DFT extent: max_iterations"), result.reason
+    assert math.isnan(result.values["theta_L"]) and math.isnan(result.values["theta_L_error"])
 
 
 def test_time_limit_ends_the_case_with_its_status_and_file(tmp_path):
