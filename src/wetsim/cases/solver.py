@@ -522,17 +522,17 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         return _elastic_solve(case, resolution, deadline, progress, label, near, along)
 
     coarse, coarser = _error_estimate_solves(estimate_solve, case.resolution, near)
-    truncated = (None, None)
-    if case.drop is None and coarse[1].converged:
-        truncated = estimate_solve(
-            replace(coarse[0].resolution,
-                    dft_extent=_truncated_dft_extent(case.resolution.dft_extent)),
-            (coarse[0], coarse[1].z), SOLVES[3])
-    if case.drop is None:
+    truncated = (None, None)            # a wedge's solve at another DFT extent, (M4b)
+    if case.drop is not None:
+        values, profiles = _elastic_drop_values(case, problem, solution, coarse, coarser)
+    else:
+        if coarse[1].converged:
+            truncated = estimate_solve(
+                replace(coarse[0].resolution,
+                        dft_extent=_truncated_dft_extent(case.resolution.dft_extent)),
+                (coarse[0], coarse[1].z), SOLVES[3])
         values, profiles = _elastic_wedge_values(case, problem, solution, coarse, coarser,
                                                  truncated)
-    else:
-        values, profiles = _elastic_drop_values(case, problem, solution, coarse, coarser)
     gradient = problem.displacement_gradient(solution.u)
     values.update(max_displacement_gradient=gradient,
                   continuation_steps=continued.continuation_steps,
