@@ -18,7 +18,9 @@ parameter range ``[ta, tb]`` cut at ``|t| = t1 = sqrt(1 - d^2)``:
   ``g(rho) = f(rho)/3 - P_inf / (1 + sqrt(1 - rho^2))``.
 
 Only the inner pieces that exist (``|d| < 1`` and an overlap with the
-chord) are sent to the quadrature, as one compressed array.
+chord) are sent to the quadrature, as one compressed array.  The depth integral of
+vectorial transmission is :func:`depth_line_integral`: the far segments in the closed form
+of docs/theory.md (T3a), the near ones at the rule's nodes.
 
 This module exists to time the compiled kernels against an honest
 vectorised baseline and to cross-check them; it is not part of wetsim.  Run as a
@@ -161,48 +163,34 @@ def _tail(d, t):
     return np.where(finite, value, 0.0)
 
 
-def domain_integral(boundary, targets, gauss=(GL_NODES, GL_WEIGHTS)):
-    """``I_D`` at ``targets`` (M, 2): same quantity as ``wetsim.kernels.domain.domain_integral``."""
+def _pair_parts(d, ta, tb, gauss=(GL_NODES, GL_WEIGHTS)):
+    """Per (target, segment) pair seen as ``(d, ta, tb)`` (arrays of one shape): the angle of
+    the outer pieces, their ``d/2 int rho^-5``, the angle of the inner piece and its ``d int g``."""
     nodes, weights = gauss
-    targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
-    origin, tangent, s_lo, s_hi = segments(boundary)
-
-    # (M, S) local coordinates: offset = origin - target = t0 tau + d n, n = (tz, -tx)
-    off_x = origin[None, :, 0] - targets[:, None, 0]
-    off_z = origin[None, :, 1] - targets[:, None, 1]
-    tx, tz = tangent[None, :, 0], tangent[None, :, 1]
-    t0 = off_x * tx + off_z * tz
-    d = off_x * tz - off_z * tx
-    ta = t0 + s_lo[None, :]
-    tb = t0 + s_hi[None, :]
-
     inside = np.abs(d) < 1.0
     t1 = np.where(inside, np.sqrt(np.clip((1.0 - d) * (1.0 + d), 0.0, None)), 0.0)
-
-    omega = np.full(targets.shape[0], arc_at_infinity(boundary))
-    integral = np.zeros(targets.shape[0])
-
+    outer_angle = np.zeros_like(d)
+    outer = np.zeros_like(d)
     # outer pieces: t <= -t1 and t >= t1 (each of one sign)
     for has, lo, hi, mirrored in (
         (ta < -t1, ta, np.minimum(tb, -t1), True),
         (tb > t1, np.maximum(ta, t1), tb, False),
     ):
         lo_m, hi_m, d_m = lo[has], hi[has], d[has]
-        angle = _subtended(d_m, lo_m, hi_m)
         # int_lo^hi rho^-5 as a difference of tails (the negative side mirrored to t >= 0)
         if mirrored:
             moment = _tail(d_m, -hi_m) - _tail(d_m, -lo_m)
         else:
             moment = _tail(d_m, lo_m) - _tail(d_m, hi_m)
-        rows = np.nonzero(has)[0]
-        omega += np.bincount(rows, weights=angle, minlength=targets.shape[0])
-        integral += np.bincount(rows, weights=0.5 * d_m * moment, minlength=targets.shape[0])
+        outer_angle[has] += _subtended(d_m, lo_m, hi_m)
+        outer[has] += 0.5 * d_m * moment
 
     # inner pieces, |t| < t1, Gauss-Legendre in theta with t = t1 sin(theta)
     na = np.maximum(ta, -t1)
     nb = np.minimum(tb, t1)
     has = inside & (na < nb)
-    rows = np.nonzero(has)[0]
+    inner_angle = np.zeros_like(d)
+    inner = np.zeros_like(d)
     d_m, r_m = d[has], t1[has]
     th_a = np.arcsin(np.clip(na[has] / r_m, -1.0, 1.0))
     th_b = np.arcsin(np.clip(nb[has] / r_m, -1.0, 1.0))
@@ -211,9 +199,27 @@ def domain_integral(boundary, targets, gauss=(GL_NODES, GL_WEIGHTS)):
     t = r_m[:, None] * np.sin(theta)
     rho = np.minimum(np.sqrt(d_m[:, None] ** 2 + t * t), 1.0)
     quad = half * ((remainder_g(rho) * np.cos(theta)) @ weights) * r_m
-    integral += np.bincount(rows, weights=d_m * quad, minlength=targets.shape[0])
+    inner_angle[has] = _subtended(d_m, na[has], nb[has])
+    inner[has] = d_m * quad
+    return outer_angle, outer, inner_angle, inner
 
-    return P_INF * omega - integral
+
+def _local(origin, tangent, s_lo, s_hi, targets):
+    """``(d, ta, tb)`` of every (target, segment) pair, (M, S) each."""
+    off_x = origin[None, :, 0] - targets[:, None, 0]
+    off_z = origin[None, :, 1] - targets[:, None, 1]
+    tx, tz = tangent[None, :, 0], tangent[None, :, 1]
+    t0 = off_x * tx + off_z * tz
+    d = off_x * tz - off_z * tx
+    return d, t0 + s_lo[None, :], t0 + s_hi[None, :]
+
+
+def domain_integral(boundary, targets, gauss=(GL_NODES, GL_WEIGHTS)):
+    """``I_D`` at ``targets`` (M, 2): same quantity as ``wetsim.kernels.domain.domain_integral``."""
+    targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
+    outer_angle, outer, _, inner = _pair_parts(*_local(*segments(boundary), targets), gauss)
+    omega = arc_at_infinity(boundary) + outer_angle.sum(axis=1)
+    return P_INF * omega - (outer + inner).sum(axis=1)
 
 
 def interface_nodes(problem, angles):
@@ -250,16 +256,106 @@ class _Boundary:
         self.dir_out = np.asarray(dir_out, dtype=np.float64)
 
 
-#: Targets per block of :func:`domain_integral_blocked` (memory: ~20 arrays of
-#: block x segments float64).
-TARGET_BLOCK = 1024
+#: Depth lines per block of :func:`depth_line_integral` in the coupled residual.
+LINE_BLOCK = 16
 
 
-def domain_integral_blocked(boundary, targets, block=TARGET_BLOCK):
-    """:func:`domain_integral` over blocks of ``block`` targets (bounded memory)."""
-    targets = np.asarray(targets, dtype=np.float64).reshape(-1, 2)
-    return np.concatenate([domain_integral(boundary, targets[i:i + block])
-                           for i in range(0, len(targets), block)] or [np.zeros(0)])
+#: As ``wetsim.kernels.depth_line.PARALLEL_SINE``: a segment this close to parallel to a
+#: depth line goes to the rule.
+PARALLEL_SINE = 0.05
+
+
+def _cross(a, b):
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def _distance_to_pieces(p, e, lo, hi):
+    """Distance from the origin to ``{p + l e, l in [lo, hi]}`` (arrays (..., 2), (...))."""
+    lam = np.clip(-(p * e).sum(axis=-1), lo, hi)
+    return np.hypot(p[..., 0] + lam * e[..., 0], p[..., 1] + lam * e[..., 1])
+
+
+def _strip_distance(c, tau, s_lo, s_hi, n):
+    """Distance from the origin to ``{c + s tau + z n, s in [s_lo, s_hi], z >= 0}``."""
+    D = _cross(tau, n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = -_cross(c, n) / D
+        z = -_cross(tau, c) / D
+    inside = (D != 0.0) & (s >= s_lo) & (s <= s_hi) & (z >= 0.0)
+    dist = _distance_to_pieces(c, tau, s_lo, s_hi)
+    for end in (s_lo, s_hi):
+        finite = np.isfinite(end)
+        corner = c + np.where(finite, end, 0.0)[..., None] * tau
+        dist = np.where(finite, np.minimum(dist, _distance_to_pieces(corner, n, 0.0, np.inf)), dist)
+    return np.where(inside, 0.0, dist)
+
+
+def _moment3(h, p, q):
+    """``int_p^q (h^2 + s^2)^(-3/2) ds`` (``p <= q``, either infinite), split at 0."""
+    def tail(t):   # int_t^inf for t >= 0
+        finite = np.isfinite(t)
+        rho = np.hypot(h, np.where(finite, t, 0.0))
+        return np.where(finite, 1.0 / (rho * (rho + np.where(finite, t, 0.0))), 0.0)
+    positive = np.where(q > 0.0, tail(np.maximum(p, 0.0)) - tail(q), 0.0)
+    negative = np.where(p < 0.0, tail(-np.minimum(q, 0.0)) - tail(-p), 0.0)
+    return positive + negative
+
+
+def _far_share(c, tau, s_lo, s_hi, n):
+    """``int_0^inf dz int d/(2 rho^5) ds`` of far segments (docs/theory.md (T3a)): minus
+    one sixth of the sum over the strip's edges of ``(nu . N) int |w|^-3``, over ``|D|``."""
+    D = _cross(tau, n)
+    sign = np.where(D > 0.0, 1.0, -1.0)[..., None]
+    nu = np.stack([tau[..., 1], -tau[..., 0]], axis=-1)
+    n_right = np.stack([n[..., 1], -n[..., 0]], axis=-1)
+    total = np.zeros(D.shape)
+    edges = [(c, tau, s_lo, s_hi, sign * nu, np.ones(D.shape, dtype=bool))]
+    for end, side in ((s_hi, 1.0), (s_lo, -1.0)):
+        finite = np.isfinite(end)
+        corner = c + np.where(finite, end, 0.0)[..., None] * tau
+        edges.append((corner, n, np.zeros(D.shape), np.full(D.shape, np.inf),
+                      side * sign * n_right, finite))
+    for p, e, lo, hi, normal, present in edges:
+        h = (p * normal).sum(axis=-1)
+        foot = (p * e).sum(axis=-1)
+        m3 = _moment3(h, lo + foot, hi + foot)
+        total += np.where(present, (nu * normal).sum(axis=-1) * m3, 0.0)
+    return -total / (6.0 * np.abs(D))
+
+
+def depth_line_integral(boundary, points, normals, rule):
+    """``int_0^inf I_D(P - z n) dz`` per line: the same quantity as
+    ``wetsim.kernels.depth_line.depth_line_integral``, written from docs/theory.md (T3a) as
+    whole-array operations: far segments in closed form, near ones (and any line that meets
+    the boundary beyond its first node) by the rule."""
+    depths, weights = rule
+    origin, tangent, s_lo, s_hi = segments(boundary)
+    c = origin[None, :, :] - points[:, None, :]                       # (M, S, 2)
+    tau = np.broadcast_to(tangent[None], c.shape)
+    n = np.broadcast_to(normals[:, None, :], c.shape)
+    lo = np.broadcast_to(s_lo[None], c.shape[:2])
+    hi = np.broadcast_to(s_hi[None], c.shape[:2])
+    far = (np.abs(_cross(tau, n)) >= PARALLEL_SINE) & (_strip_distance(c, tau, lo, hi, n) >= 1.0)
+    crossing = np.any(_strip_distance(c + depths[0] * n, tau, lo, hi, n) == 0.0, axis=1)
+    # Omega_D at each line's first node (0 in the solid), from the winding of the boundary
+    first = points - depths[0] * normals
+    outer_angle, _, inner_angle, _ = _pair_parts(*_local(origin, tangent, s_lo, s_hi, first))
+    winding = arc_at_infinity(boundary) + (outer_angle + inner_angle).sum(axis=1)
+    integral = np.where(winding > math.pi, 2.0 * math.pi, 0.0) * P_INF * weights.sum()
+    integral -= np.bincount(np.nonzero(far)[0], weights=_far_share(c[far], tau[far], lo[far], hi[far], n[far]),
+                            minlength=len(points))
+    # the near pairs at the rule's nodes: (pair, node) arrays
+    line, segment = np.nonzero(~far)
+    targets = points[line, None, :] - depths[None, :, None] * normals[line, None, :]
+    off = origin[segment, None, :] - targets
+    t0 = (off * tangent[segment, None, :]).sum(axis=-1)
+    d = off[..., 0] * tangent[segment, None, 1] - off[..., 1] * tangent[segment, None, 0]
+    _, outer, inner_angle, inner = _pair_parts(d, t0 + s_lo[segment, None], t0 + s_hi[segment, None])
+    share = (outer + P_INF * inner_angle + inner) @ weights
+    integral -= np.bincount(line, weights=share, minlength=len(points))
+    for m in np.flatnonzero(crossing):   # node by node
+        integral[m] = domain_integral(boundary, points[m] - depths[:, None] * normals[m]) @ weights
+    return integral
 
 
 def menger_curvature(before, node, after):
@@ -332,12 +428,11 @@ def coupled_residual(problem, z):
         # F = -beta int_0^inf I_L(P - z n) dz near the line, its flat limits beyond
         tangents = unit_tangents(P)
         normals = np.column_stack([-tangents[:, 1], tangents[:, 0]])
-        depths, weights = DEPTH_RULE
         F = np.where(elastic_solid.wet, -2.0 * problem.beta, 0.0)
-        d = elastic_solid.depth
-        targets = P[d, None, :] - depths[None, :, None] * normals[d, None, :]
-        I_L = domain_integral_blocked(liquid, targets.reshape(-1, 2)).reshape(d.sum(), -1)
-        F[d] = -problem.beta * (I_L @ weights)
+        d = np.flatnonzero(elastic_solid.depth)
+        F[d] = -problem.beta * np.concatenate([
+            depth_line_integral(liquid, P[block], normals[block], DEPTH_RULE)
+            for block in np.array_split(d, max(1, len(d) // LINE_BLOCK))])
         traction -= central_difference(F[:, None] * tangents, x)
 
     r_S = u.T.ravel() / problem.softness - elastic_solid.G @ traction.T.ravel()

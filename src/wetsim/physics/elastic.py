@@ -50,12 +50,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from wetsim.kernels.depth_line import (
+    depth_line_derivatives,
+    depth_line_integral,
+    depth_line_ray_turn,
+)
 from wetsim.kernels.domain import (
     domain_integral,
     menger_curvature,
-    ray_turn_derivative,
     vertex_deficit,
-    vertex_derivatives,
 )
 from wetsim.kernels.layer import influence_matrix
 from wetsim.kernels.potentials import beta as liquid_solid_ratio
@@ -72,7 +75,6 @@ from wetsim.physics.interface import (
 from wetsim.physics.rigid_wedge import RigidWedgeProblem
 from wetsim.physics.stress import stress_coefficients
 from wetsim.physics.transmission import (
-    depth_integral,
     depth_rule,
     surface_frames,
     vectorial_traction,
@@ -92,11 +94,9 @@ DEPTH_EXTENT = 12.0
 VECTORIAL_SOLID_SPACING = 0.5
 #: Finite-difference step for the local (continuum, normal) derivatives, a.
 LOCAL_STEP = 1e-7
-#: Depth quadrature of F in the coupled solver (52 nodes); the angles agree
-#: to 1e-5 rad with the 81-node rule (order 4, 8 panels on [0, 1]).
+#: Depth quadrature of F in the coupled solver (52 nodes), for the segments of the liquid's
+#: boundary within a of a depth line (the others in closed form, docs/theory.md (T3a)).
 DEPTH_RULE = depth_rule(order=3, near_panels=6, cut_doublings=6)
-#: Solid nodes per block when the depth-line derivatives are contracted.
-DEPTH_CHUNK = 16
 
 LEFT = np.array([-1.0, 0.0])
 RIGHT = np.array([1.0, 0.0])
@@ -385,9 +385,8 @@ class WedgeLiquid:
         if problem.transmission == "vectorial":
             dF = np.zeros(solid.n_solid)
             _, normals = surface_frames(P)
-            dF[solid.depth] = depth_integral(self.theta_Y, liquid, P[solid.depth],
-                                             normals[solid.depth], DEPTH_RULE,
-                                             potential=ray_turn_derivative)
+            dF[solid.depth] = -liquid_solid_ratio(self.theta_Y) * depth_line_ray_turn(
+                liquid, P[solid.depth], normals[solid.depth], DEPTH_RULE)
         return np.concatenate([d_lv, problem.elastic_rows(P, dsigma, dF)])
 
     def rigid_start(self, problem):
@@ -542,7 +541,8 @@ class ElasticProblem:
         depth = self.solid.depth
         F = np.where(self.solid.wet, -2.0 * self.beta, 0.0)
         tangents, normals = surface_frames(P)
-        F[depth] = depth_integral(self.theta_Y, liquid, P[depth], normals[depth], DEPTH_RULE)
+        F[depth] = -self.beta * depth_line_integral(liquid, P[depth], normals[depth],
+                                                    DEPTH_RULE)
         return F
 
     def vectorial_part(self, P, F):
@@ -674,30 +674,22 @@ class ElasticProblem:
     def _depth_derivatives(self, P, liquid, liquid_points, dt):
         """Add the part of d(-d(F t)/dx)/dY that comes from F's dependence on the shapes.
 
-        ``F_j = -beta sum_q w_q I_L(P_j - z_q n_j)``: boundary motion of the
-        liquid (vertex derivatives at the depth points), translation with
-        ``P_j`` and rotation of the unit normal ``n_j`` (which depends on
-        ``P_(j-1), P_j, P_(j+1)``: coloured central differences).
+        ``F_j = -beta int_0^inf I_L(P_j - z n_j) dz`` (docs/theory.md (T3a)): boundary
+        motion of the liquid (vertex derivatives), translation with ``P_j`` and rotation
+        of the unit normal ``n_j`` (which depends on ``P_(j-1), P_j, P_(j+1)``: coloured
+        central differences).
         """
         ns, n_points = self.n_solid, dt.shape[-1]
-        depths, weights = DEPTH_RULE
         _, normals = surface_frames(P)
         nodes = np.flatnonzero(self.solid.depth)
+        dx, dz, moment = depth_line_derivatives(liquid, P[nodes], normals[nodes], DEPTH_RULE)
         dF = np.zeros((ns, 2, n_points))
+        dF[nodes[:, None], 0, liquid_points[None, :]] = -self.beta * dx
+        dF[nodes[:, None], 1, liquid_points[None, :]] = -self.beta * dz
+        # translation of the line: minus the sum of the vertex derivatives
+        dF[nodes, :, nodes] += self.beta * np.column_stack([dx.sum(axis=1), dz.sum(axis=1)])
         normal_pull = np.zeros((ns, 2))   # dF_j / d n_j
-        for chunk in np.array_split(nodes, max(1, len(nodes) // DEPTH_CHUNK)):
-            targets = (P[chunk, None, :] - depths[None, :, None] * normals[chunk, None, :])
-            targets = targets.reshape(-1, 2)
-            vx, vz = vertex_derivatives(liquid, targets)
-            shape = (len(chunk), len(depths), -1)
-            dF[chunk[:, None], 0, liquid_points[None, :]] = -self.beta * np.einsum(
-                "cqv,q->cv", vx.reshape(shape), weights)
-            dF[chunk[:, None], 1, liquid_points[None, :]] = -self.beta * np.einsum(
-                "cqv,q->cv", vz.reshape(shape), weights)
-            gradient = -np.stack([vx.sum(axis=1), vz.sum(axis=1)], axis=1).reshape(
-                len(chunk), len(depths), 2)     # grad I_L = -sum of vertex derivatives
-            dF[chunk, :, chunk] += -self.beta * np.einsum("cqk,q->ck", gradient, weights)
-            normal_pull[chunk] = self.beta * np.einsum("cqk,q->ck", gradient, weights * depths)
+        normal_pull[nodes] = self.beta * moment
         for owner, coord, change in self._coloured_changes(
                 P, 3, lambda moved: surface_frames(moved)[1]):
             near = nodes[np.abs(nodes - owner[nodes]) <= 1]

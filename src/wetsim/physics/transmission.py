@@ -87,18 +87,19 @@ DEPTH_NODES, DEPTH_WEIGHTS = depth_rule()
 TRANSMISSIONS = ("normal", "vectorial")
 
 
-def depth_integral(theta_Y, liquid, points, normals, rule=None, potential=domain_integral):
+def depth_integral(theta_Y, liquid, points, normals, rule=None):
     """``F = int_0^inf Phi_LS(r - z n) dz = -beta int_0^inf I_L(r - z n) dz`` (gamma); (M,).
 
-    docs/theory.md section 4, (T3) (supplement, vectorial transmission).  ``liquid``:
-    the liquid's :class:`wetsim.kernels.domain.Boundary`; ``points`` (M, 2) on the
+    docs/theory.md section 4, (T3) (supplement, vectorial transmission), node by node:
+    ``I_L`` at every node of the rule.  ``liquid``: the liquid's
+    :class:`wetsim.kernels.domain.Boundary`; ``points`` (M, 2) on the
     solid surface (a); ``normals`` (M, 2) outward unit normals of the
     solid there: the depth line runs straight into the solid along ``-n``.
     Quadrature ``rule = (nodes, weights)``, by default :data:`DEPTH_NODES`,
     :data:`DEPTH_WEIGHTS` (accuracy about 1e-8, :func:`depth_rule`).  Flat wet surface far
     from the line: ``F = -(1 + cos theta_Y)``; dry surface far from the liquid: ``F -> 0``.
-    ``potential(liquid, targets)`` replaces ``I_L`` by a linear function of it, e.g. a
-    derivative (:func:`wetsim.kernels.domain.ray_turn_derivative` gives ``dF/dphi``).
+    The coupled solver integrates the far part of the boundary in closed form instead
+    (:mod:`wetsim.kernels.depth_line`, (T3a)); this is its second method in the tests.
     """
     points = np.asarray(points, dtype=np.float64)
     normals = np.asarray(normals, dtype=np.float64)
@@ -107,7 +108,7 @@ def depth_integral(theta_Y, liquid, points, normals, rule=None, potential=domain
                          f"{points.shape} and {normals.shape}")
     depths, weights = (DEPTH_NODES, DEPTH_WEIGHTS) if rule is None else rule
     targets = points[:, None, :] - depths[None, :, None] * normals[:, None, :]
-    I_L = potential(liquid, targets.reshape(-1, 2)).reshape(len(points), len(depths))
+    I_L = domain_integral(liquid, targets.reshape(-1, 2)).reshape(len(points), len(depths))
     return -liquid_solid_ratio(theta_Y) * (I_L @ weights)
 
 
