@@ -260,9 +260,16 @@ class _Boundary:
 LINE_BLOCK = 16
 
 
-#: As ``wetsim.kernels.depth_line.PARALLEL_SINE``: a segment this close to parallel to a
-#: depth line goes to the rule.
+#: As ``wetsim.kernels.depth_line.PARALLEL_SINE`` and ``BLEND``: a segment this close to
+#: parallel to a depth line, or within a of it, goes to the rule; the two blend up to twice
+#: the sine and (1 + BLEND) a.
 PARALLEL_SINE = 0.05
+BLEND = 0.5
+
+
+def _smoothstep(t):
+    t = np.clip(t, 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
 
 
 def _cross(a, b):
@@ -326,8 +333,8 @@ def _far_share(c, tau, s_lo, s_hi, n):
 def depth_line_integral(boundary, points, normals, rule):
     """``int_0^inf I_D(P - z n) dz`` per line: the same quantity as
     ``wetsim.kernels.depth_line.depth_line_integral``, written from docs/theory.md (T3a) as
-    whole-array operations: far segments in closed form, near ones (and any line that meets
-    the boundary beyond its first node) by the rule."""
+    whole-array operations: far segments in closed form, near ones by the rule, the two
+    blended between a and (1 + BLEND) a (and between one and two PARALLEL_SINE)."""
     depths, weights = rule
     origin, tangent, s_lo, s_hi = segments(boundary)
     c = origin[None, :, :] - points[:, None, :]                       # (M, S, 2)
@@ -335,27 +342,37 @@ def depth_line_integral(boundary, points, normals, rule):
     n = np.broadcast_to(normals[:, None, :], c.shape)
     lo = np.broadcast_to(s_lo[None], c.shape[:2])
     hi = np.broadcast_to(s_hi[None], c.shape[:2])
-    far = (np.abs(_cross(tau, n)) >= PARALLEL_SINE) & (_strip_distance(c, tau, lo, hi, n) >= 1.0)
+    sine = np.abs(_cross(tau, n))
+    closed = (_smoothstep((_strip_distance(c, tau, lo, hi, n) - 1.0) / BLEND)
+              * _smoothstep((sine - PARALLEL_SINE) / PARALLEL_SINE))
+    far = closed > 0.0
     crossing = np.any(_strip_distance(c + depths[0] * n, tau, lo, hi, n) == 0.0, axis=1)
-    # Omega_D at each line's first node (0 in the solid), from the winding of the boundary
+    # Omega_D at each line's first node (0 in the solid), from the winding of the boundary;
+    # at every node of a line that crosses the boundary
     first = points - depths[0] * normals
-    outer_angle, _, inner_angle, _ = _pair_parts(*_local(origin, tangent, s_lo, s_hi, first))
-    winding = arc_at_infinity(boundary) + (outer_angle + inner_angle).sum(axis=1)
-    integral = np.where(winding > math.pi, 2.0 * math.pi, 0.0) * P_INF * weights.sum()
-    integral -= np.bincount(np.nonzero(far)[0], weights=_far_share(c[far], tau[far], lo[far], hi[far], n[far]),
-                            minlength=len(points))
+    integral = P_INF * weights.sum() * _omega(boundary, origin, tangent, s_lo, s_hi, first)
+    for m in np.flatnonzero(crossing):
+        nodes = points[m] - depths[:, None] * normals[m]
+        integral[m] = P_INF * weights @ _omega(boundary, origin, tangent, s_lo, s_hi, nodes)
+    integral -= np.bincount(np.nonzero(far)[0], minlength=len(points),
+                            weights=closed[far] * _far_share(c[far], tau[far], lo[far], hi[far], n[far]))
     # the near pairs at the rule's nodes: (pair, node) arrays
-    line, segment = np.nonzero(~far)
+    line, segment = np.nonzero(closed < 1.0)
     targets = points[line, None, :] - depths[None, :, None] * normals[line, None, :]
     off = origin[segment, None, :] - targets
     t0 = (off * tangent[segment, None, :]).sum(axis=-1)
     d = off[..., 0] * tangent[segment, None, 1] - off[..., 1] * tangent[segment, None, 0]
     _, outer, inner_angle, inner = _pair_parts(d, t0 + s_lo[segment, None], t0 + s_hi[segment, None])
-    share = (outer + P_INF * inner_angle + inner) @ weights
+    share = (1.0 - closed[line, segment]) * ((outer + P_INF * inner_angle + inner) @ weights)
     integral -= np.bincount(line, weights=share, minlength=len(points))
-    for m in np.flatnonzero(crossing):   # node by node
-        integral[m] = domain_integral(boundary, points[m] - depths[:, None] * normals[m]) @ weights
     return integral
+
+
+def _omega(boundary, origin, tangent, s_lo, s_hi, targets):
+    """``Omega_D`` at targets off the boundary: 2 pi inside, 0 outside (the winding)."""
+    outer_angle, _, inner_angle, _ = _pair_parts(*_local(origin, tangent, s_lo, s_hi, targets))
+    winding = arc_at_infinity(boundary) + (outer_angle + inner_angle).sum(axis=1)
+    return np.where(winding > math.pi, 2.0 * math.pi, 0.0)
 
 
 def menger_curvature(before, node, after):

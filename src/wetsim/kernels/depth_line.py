@@ -20,11 +20,14 @@ contributes to ``I_D`` (:mod:`wetsim.kernels.domain`, (D6)):
 
 The angle term of (D6) is local: ``Omega_1 = Omega_D - sum of the inner pieces' angles``,
 where ``Omega_D`` (0 in the solid below the liquid) is constant along a line that crosses
-no segment; a line that crosses one beyond its first node is evaluated node by node as in
-:mod:`wetsim.kernels.domain` (no closed form).
+no segment; on a line that crosses one beyond its first node it is taken at every node (a
+far segment, farther than ``a`` from the line, cannot be crossed by it).
 
 A segment nearly parallel to the depth line (``|tau x n| < PARALLEL_SINE``) is taken as
-near: the closed form divides by that sine.
+near: the closed form divides by that sine.  Between ``a`` and ``(1 + BLEND) a`` (and
+between one and two times that sine) a segment's share blends the rule's and the closed
+form's smoothly, so that F is continuous in the shapes (a switch would jump by the rule's
+error, which stalls Newton at that level).
 """
 
 import math
@@ -39,7 +42,6 @@ from wetsim.kernels.domain import (
     _hat_integrals,
     _inner_radius,
     _inner_remainder,
-    _integral_at,
     _local,
     _outer_integral,
     _segment_f_moments,
@@ -54,6 +56,9 @@ from wetsim.kernels.potentials import P_INF, Q_scalar
 #: A segment whose direction makes a sine below this with the depth line is treated as
 #: near (at the rule's nodes): the closed form of a far segment divides by the sine.
 PARALLEL_SINE = 0.05
+#: From ``a`` to ``(1 + BLEND) a`` (and from ``PARALLEL_SINE`` to twice it) the share goes
+#: smoothly from the rule's to the closed form's (:func:`_closed_form_weight`).
+BLEND = 0.5
 
 
 @jit
@@ -153,15 +158,124 @@ def _far_strip(cx, cz, tx, tz, s0, s1, nx, nz):
 
 
 @jit
-def _is_far(start, tangent, s0, s1, j, px, pz, nx, nz):
-    """Whether segment ``j`` is farther than ``a`` from the whole depth line of ``(P, n)``
-    and not nearly parallel to it."""
+def _smoothstep(t):
+    """0 for ``t <= 0``, 1 for ``t >= 1``, ``3 t^2 - 2 t^3`` between (C^1)."""
+    if t <= 0.0:
+        return 0.0
+    if t >= 1.0:
+        return 1.0
+    return t * t * (3.0 - 2.0 * t)
+
+
+@jit
+def _closed_form_weight(start, tangent, s0, s1, j, px, pz, nx, nz):
+    """The weight of the closed form in segment ``j``'s share on the depth line of
+    ``(P, n)``; the rule takes the rest (docs/theory.md (T3a)).  0 within ``a`` of the line
+    or below ``PARALLEL_SINE``, 1 beyond ``(1 + BLEND) a`` and above twice the sine, a
+    smooth step between: the share, and so F, stays continuous when a segment crosses
+    the threshold as the state changes (the two differ by the rule's error)."""
     tx = tangent[j, 0]
     tz = tangent[j, 1]
-    if abs(tx * nz - tz * nx) < PARALLEL_SINE:
-        return False
-    return _strip_distance(start[j, 0] - px, start[j, 1] - pz, tx, tz, s0[j], s1[j],
-                           nx, nz) >= 1.0
+    sine = abs(tx * nz - tz * nx)
+    if sine < PARALLEL_SINE:
+        return 0.0
+    distance = _strip_distance(start[j, 0] - px, start[j, 1] - pz, tx, tz, s0[j], s1[j], nx, nz)
+    if distance < 1.0:
+        return 0.0
+    return (_smoothstep((distance - 1.0) / BLEND)
+            * _smoothstep((sine - PARALLEL_SINE) / PARALLEL_SINE))
+
+
+@jit
+def _closed_form_weight_gradient(start, tangent, s0, s1, j, px, pz, nx, nz):
+    """:func:`_closed_form_weight` and its derivatives: ``(w, dA, dB, dn, dphi)`` with
+    respect to the segment's start point and end point (an edge's two vertices; a ray's
+    vertex in ``dA``), the line's normal, and the turn of a ray about its vertex.
+
+    The distance's derivative is that of its closest points held at their parameters
+    (where the distance is smallest, moving them along the pieces changes it at second
+    order)."""
+    zero = np.zeros(2)
+    tx = tangent[j, 0]
+    tz = tangent[j, 1]
+    cross = tx * nz - tz * nx
+    sine = abs(cross)
+    if sine < PARALLEL_SINE:
+        return 0.0, zero, zero, zero, 0.0
+    cx = start[j, 0] - px
+    cz = start[j, 1] - pz
+    distance = _strip_distance(cx, cz, tx, tz, s0[j], s1[j], nx, nz)
+    if distance < 1.0:
+        return 0.0, zero, zero, zero, 0.0
+    ray = j == 0 or j == start.shape[0] - 1
+    # the closest pair: on the segment at z = 0, or an end of the segment and the line
+    lam = min(max(-(cx * tx + cz * tz), s0[j]), s1[j])
+    vx = cx + lam * tx
+    vz = cz + lam * tz
+    best = math.hypot(vx, vz)
+    at_end = -1.0            # which end is the closest point (its s), if one
+    depth = 0.0
+    for end in (s0[j], s1[j]):
+        if end == -np.inf or end == np.inf:
+            continue
+        ex = cx + end * tx
+        ez = cz + end * tz
+        z = max(0.0, -(ex * nx + ez * nz))
+        gap = math.hypot(ex + z * nx, ez + z * nz)
+        if gap < best:
+            best, vx, vz, at_end, depth = gap, ex + z * nx, ez + z * nz, end, z
+    ux = vx / best
+    uz = vz / best
+    d_distance_A = np.zeros(2)
+    d_distance_B = np.zeros(2)
+    d_distance_n = np.zeros(2)
+    d_distance_phi = 0.0
+    length = s1[j]
+    if at_end < 0.0 or ray:        # a point of the segment (or a ray's vertex) at depth 0
+        point = at_end if at_end >= 0.0 else lam
+        share = 0.0 if ray else point / length
+        d_distance_A[0], d_distance_A[1] = (1.0 - share) * ux, (1.0 - share) * uz
+        d_distance_B[0], d_distance_B[1] = share * ux, share * uz
+        if ray:
+            d_distance_phi = point * (-tz * ux + tx * uz)
+        if at_end >= 0.0:
+            d_distance_n[0], d_distance_n[1] = depth * ux, depth * uz
+    else:                          # an end of an edge and a point of the line
+        if at_end == 0.0:
+            d_distance_A[0], d_distance_A[1] = ux, uz
+        else:
+            d_distance_B[0], d_distance_B[1] = ux, uz
+        d_distance_n[0], d_distance_n[1] = depth * ux, depth * uz
+    t_distance = (distance - 1.0) / BLEND
+    t_sine = (sine - PARALLEL_SINE) / PARALLEL_SINE
+    s_distance = _smoothstep(t_distance)
+    s_sine = _smoothstep(t_sine)
+    weight = s_distance * s_sine
+    slope_distance = (6.0 * t_distance * (1.0 - t_distance) / BLEND * s_sine
+                      if 0.0 < t_distance < 1.0 else 0.0)
+    slope_sine = (6.0 * t_sine * (1.0 - t_sine) / PARALLEL_SINE * s_distance
+                  if 0.0 < t_sine < 1.0 else 0.0)
+    sign = 1.0 if cross > 0.0 else -1.0
+    # d sine: tau x dn, and for an edge dtau x n with dtau = (1 - tau tau)(dB - dA)/L
+    gx = sign * nz
+    gz = -sign * nx
+    along = gx * tx + gz * tz
+    gx -= along * tx
+    gz -= along * tz
+    dA = slope_distance * d_distance_A
+    dB = slope_distance * d_distance_B
+    dn = slope_distance * d_distance_n
+    dn[0] += slope_sine * sign * -tz
+    dn[1] += slope_sine * sign * tx
+    dphi = slope_distance * d_distance_phi
+    if ray:
+        dphi += slope_sine * sign * (-tz * nz - tx * nx)
+    else:
+        dA[0] -= slope_sine * gx / length
+        dA[1] -= slope_sine * gz / length
+        dB[0] += slope_sine * gx / length
+        dB[1] += slope_sine * gz / length
+    return weight, dA, dB, dn, dphi
 
 
 @jit
@@ -193,27 +307,27 @@ def _line_integral(start, tangent, s0, s1, arc, vertices, scale, px, pz, nx, nz,
     """``int_0^inf I_D(P - z n) dz`` on one depth line: far segments in closed form, near
     ones and ``Omega_D`` at the rule's nodes (``depths``, ``weights``)."""
     n_seg = start.shape[0]
-    if _crosses(start, tangent, s0, s1, px, pz, nx, nz, depths[0]):
-        total = 0.0
-        for q in range(depths.shape[0]):
-            total += weights[q] * _integral_at(start, tangent, s0, s1, arc, px - depths[q] * nx,
-                                               pz - depths[q] * nz, rules)
-        return total
-    omega = _solid_angle_at(start, tangent, s0, s1, vertices, scale, arc,
-                            px - depths[0] * nx, pz - depths[0] * nz, ON_BOUNDARY_RTOL)
+    crossing = _crosses(start, tangent, s0, s1, px, pz, nx, nz, depths[0])
     total = 0.0
+    omega = 0.0
     for q in range(depths.shape[0]):
+        if q == 0 or crossing:    # Omega_D changes along the line only where it crosses
+            omega = _solid_angle_at(start, tangent, s0, s1, vertices, scale, arc,
+                                    px - depths[q] * nx, pz - depths[q] * nz, ON_BOUNDARY_RTOL)
         total += weights[q] * P_INF * omega
     for j in range(n_seg):
-        if _is_far(start, tangent, s0, s1, j, px, pz, nx, nz):
+        closed = _closed_form_weight(start, tangent, s0, s1, j, px, pz, nx, nz)
+        if closed > 0.0:
             C, _, _, _ = _far_strip(start[j, 0] - px, start[j, 1] - pz, tangent[j, 0],
                                     tangent[j, 1], s0[j], s1[j], nx, nz)
-            total -= C
-            continue
-        for q in range(depths.shape[0]):
-            d, ta, tb = _local(start, tangent, s0, s1, j, px - depths[q] * nx,
-                               pz - depths[q] * nz)
-            total -= weights[q] * _near_share(d, ta, tb, rules)
+            total -= closed * C
+        if closed < 1.0:
+            by_rule = 0.0
+            for q in range(depths.shape[0]):
+                d, ta, tb = _local(start, tangent, s0, s1, j, px - depths[q] * nx,
+                                   pz - depths[q] * nz)
+                by_rule += weights[q] * _near_share(d, ta, tb, rules)
+            total -= (1.0 - closed) * by_rule
     return total
 
 
@@ -276,32 +390,50 @@ def _line_derivative_kernel(start, tangent, s0, s1, points, normals, depths, wei
         pz = points[m, 1]
         nx = normals[m, 0]
         nz = normals[m, 1]
-        far = np.empty(n_seg, dtype=np.bool_)
+        closed = np.empty(n_seg)
         for j in range(n_seg):
             ux = tangent[j, 1]     # the segment's outward normal
             uz = -tangent[j, 0]
-            far[j] = _is_far(start, tangent, s0, s1, j, px, pz, nx, nz)
-            if far[j]:
-                _, K0, Ks, Kz = _far_strip(start[j, 0] - px, start[j, 1] - pz, tangent[j, 0],
+            closed[j], dA, dB, dn, _ = _closed_form_weight_gradient(start, tangent, s0, s1, j,
+                                                                    px, pz, nx, nz)
+            w_start = 0.0
+            w_end = 0.0
+            z_moment = 0.0
+            if closed[j] > 0.0:
+                C, K0, Ks, Kz = _far_strip(start[j, 0] - px, start[j, 1] - pz, tangent[j, 0],
                                            tangent[j, 1], s0[j], s1[j], nx, nz)
                 if j == 0 or j == n_seg - 1:
-                    w_start = w_end = 1.5 * K0
+                    a = b = 1.5 * K0
                 else:
-                    w_end = 1.5 * Ks / s1[j]
-                    w_start = 1.5 * K0 - w_end
-                z_moment = 1.5 * Kz
-            else:
-                w_start = 0.0
-                w_end = 0.0
-                z_moment = 0.0
+                    b = 1.5 * Ks / s1[j]
+                    a = 1.5 * K0 - b
+                w_start += closed[j] * a
+                w_end += closed[j] * b
+                z_moment += closed[j] * 1.5 * Kz
+            if closed[j] < 1.0:
+                share = 1.0 - closed[j]
+                by_rule = 0.0
                 for q in range(depths.shape[0]):
                     rx = px - depths[q] * nx
                     rz = pz - depths[q] * nz
                     a, b = _hat_integrals(start, tangent, s0, s1, j, rx, rz, rules)
-                    w_start += weights[q] * a
-                    w_end += weights[q] * b
+                    w_start += share * weights[q] * a
+                    w_end += share * weights[q] * b
                     m0 = a if j == 0 or j == n_seg - 1 else a + b
-                    z_moment += weights[q] * depths[q] * m0
+                    z_moment += share * weights[q] * depths[q] * m0
+                    if closed[j] > 0.0:
+                        d, ta, tb = _local(start, tangent, s0, s1, j, rx, rz)
+                        by_rule += weights[q] * _near_share(d, ta, tb, rules)
+                if closed[j] > 0.0:   # the blend's own change: -(C - rule) dw
+                    gap = -(C - by_rule)
+                    first = j - 1 if j >= 1 else 0     # the vertex of dA (a ray's own)
+                    dx[m, first] += gap * dA[0]
+                    dz[m, first] += gap * dA[1]
+                    if 1 <= j <= n_vert - 1:
+                        dx[m, j] += gap * dB[0]
+                        dz[m, j] += gap * dB[1]
+                    moment[m, 0] -= gap * dn[0]
+                    moment[m, 1] -= gap * dn[1]
             if j >= 1:   # segment j starts at vertex j - 1
                 dx[m, j - 1] += ux * w_start
                 dz[m, j - 1] += uz * w_start
@@ -313,17 +445,17 @@ def _line_derivative_kernel(start, tangent, s0, s1, points, normals, depths, wei
         # the flux through the end of a segment, V x dv, cancels between the two segments
         # of a vertex only when both are integrated alike (docs/theory.md (T3a))
         for k in range(n_vert):
-            if far[k] == far[k + 1]:
+            change = closed[k] - closed[k + 1]      # the ending segment's minus the starting one's
+            if change == 0.0:
                 continue
             cx = start[k + 1, 0] - px
             cz = start[k + 1, 1] - pz
             f0x, f0z, f1x, f1z = _far_vertex_flux(cx, cz, nx, nz)
             r0x, r0z, r1x, r1z = _rule_vertex_flux(cx, cz, nx, nz, depths, weights)
-            sign = 1.0 if far[k] else -1.0      # the ending segment's minus the starting one's
-            dx[m, k] += sign * (f0z - r0z)
-            dz[m, k] -= sign * (f0x - r0x)
-            moment[m, 0] -= sign * (f1z - r1z)
-            moment[m, 1] += sign * (f1x - r1x)
+            dx[m, k] += change * (f0z - r0z)
+            dz[m, k] -= change * (f0x - r0x)
+            moment[m, 0] -= change * (f1z - r1z)
+            moment[m, 1] += change * (f1x - r1x)
     return dx, dz, moment
 
 
@@ -336,17 +468,23 @@ def _line_turn_kernel(start, tangent, s0, s1, points, normals, depths, weights, 
         pz = points[m, 1]
         nx = normals[m, 0]
         nz = normals[m, 1]
-        if _is_far(start, tangent, s0, s1, last, px, pz, nx, nz):
-            _, _, Ks, _ = _far_strip(start[last, 0] - px, start[last, 1] - pz,
+        closed, _, _, _, dphi = _closed_form_weight_gradient(start, tangent, s0, s1, last,
+                                                             px, pz, nx, nz)
+        if closed > 0.0:
+            C, _, Ks, _ = _far_strip(start[last, 0] - px, start[last, 1] - pz,
                                      tangent[last, 0], tangent[last, 1], s0[last], s1[last],
                                      nx, nz)
-            out[m] = -1.5 * Ks
-            continue
-        for q in range(depths.shape[0]):
-            d, ta, tb = _local(start, tangent, s0, s1, last, px - depths[q] * nx,
-                               pz - depths[q] * nz)
-            f0, f1 = _segment_f_moments(d, ta, tb, rules, True)
-            out[m] += weights[q] * (ta * f0 - f1)
+            out[m] -= closed * 1.5 * Ks
+        if closed < 1.0:
+            by_rule = 0.0
+            for q in range(depths.shape[0]):
+                d, ta, tb = _local(start, tangent, s0, s1, last, px - depths[q] * nx,
+                                   pz - depths[q] * nz)
+                f0, f1 = _segment_f_moments(d, ta, tb, rules, True)
+                out[m] += (1.0 - closed) * weights[q] * (ta * f0 - f1)
+                by_rule += weights[q] * _near_share(d, ta, tb, rules)
+            if closed > 0.0:    # the blend's own change
+                out[m] -= (C - by_rule) * dphi
     return out
 
 
