@@ -57,7 +57,7 @@ from wetsim.kernels.potentials import P_INF, Q_scalar
 #: near (at the rule's nodes): the closed form of a far segment divides by the sine.
 PARALLEL_SINE = 0.05
 #: From ``a`` to ``(1 + BLEND) a`` (and from ``PARALLEL_SINE`` to twice it) the share goes
-#: smoothly from the rule's to the closed form's (:func:`_closed_form_weight`).
+#: smoothly from the rule's to the closed form's (:func:`_blend`).
 BLEND = 0.5
 
 
@@ -168,22 +168,34 @@ def _smoothstep(t):
 
 
 @jit
+def _blend(distance, sine):
+    """``(w, dw/d distance, dw/d sine)``: the weight of the closed form for a segment at
+    ``distance`` from a depth line, at ``sine`` to it.  0 within ``a`` of the line or below
+    ``PARALLEL_SINE``, 1 beyond ``(1 + BLEND) a`` and above twice the sine, a smooth step
+    between: the share, and so F, stays continuous when a segment crosses the threshold
+    as the state changes (the rule and the closed form differ by the rule's error)."""
+    t_distance = (distance - 1.0) / BLEND
+    t_sine = (sine - PARALLEL_SINE) / PARALLEL_SINE
+    s_distance = _smoothstep(t_distance)
+    s_sine = _smoothstep(t_sine)
+    slope_distance = (6.0 * t_distance * (1.0 - t_distance) / BLEND * s_sine
+                      if 0.0 < t_distance < 1.0 else 0.0)
+    slope_sine = (6.0 * t_sine * (1.0 - t_sine) / PARALLEL_SINE * s_distance
+                  if 0.0 < t_sine < 1.0 else 0.0)
+    return s_distance * s_sine, slope_distance, slope_sine
+
+
+@jit
 def _closed_form_weight(start, tangent, s0, s1, j, px, pz, nx, nz):
     """The weight of the closed form in segment ``j``'s share on the depth line of
-    ``(P, n)``; the rule takes the rest (docs/theory.md (T3a)).  0 within ``a`` of the line
-    or below ``PARALLEL_SINE``, 1 beyond ``(1 + BLEND) a`` and above twice the sine, a
-    smooth step between: the share, and so F, stays continuous when a segment crosses
-    the threshold as the state changes (the two differ by the rule's error)."""
+    ``(P, n)`` (:func:`_blend`); the rule takes the rest (docs/theory.md (T3a))."""
     tx = tangent[j, 0]
     tz = tangent[j, 1]
     sine = abs(tx * nz - tz * nx)
     if sine < PARALLEL_SINE:
         return 0.0
     distance = _strip_distance(start[j, 0] - px, start[j, 1] - pz, tx, tz, s0[j], s1[j], nx, nz)
-    if distance < 1.0:
-        return 0.0
-    return (_smoothstep((distance - 1.0) / BLEND)
-            * _smoothstep((sine - PARALLEL_SINE) / PARALLEL_SINE))
+    return _blend(distance, sine)[0]
 
 
 @jit
@@ -246,15 +258,7 @@ def _closed_form_weight_gradient(start, tangent, s0, s1, j, px, pz, nx, nz):
         else:
             d_distance_B[0], d_distance_B[1] = ux, uz
         d_distance_n[0], d_distance_n[1] = depth * ux, depth * uz
-    t_distance = (distance - 1.0) / BLEND
-    t_sine = (sine - PARALLEL_SINE) / PARALLEL_SINE
-    s_distance = _smoothstep(t_distance)
-    s_sine = _smoothstep(t_sine)
-    weight = s_distance * s_sine
-    slope_distance = (6.0 * t_distance * (1.0 - t_distance) / BLEND * s_sine
-                      if 0.0 < t_distance < 1.0 else 0.0)
-    slope_sine = (6.0 * t_sine * (1.0 - t_sine) / PARALLEL_SINE * s_distance
-                  if 0.0 < t_sine < 1.0 else 0.0)
+    weight, slope_distance, slope_sine = _blend(distance, sine)
     sign = 1.0 if cross > 0.0 else -1.0
     # d sine: tau x dn, and for an edge dtau x n with dtau = (1 - tau tau)(dB - dA)/L
     gx = sign * nz
