@@ -102,9 +102,11 @@ class ContinuationStep:
 
 
 def softness_derivative(problem, z):
-    """``dR/dlambda`` at ``z``: only ``R_S = u / softness - G t`` depends on softness."""
+    """``dR/dlambda`` at ``z``: only ``R_S = u / softness - D / softness`` depends on
+    softness, ``D / softness = G t`` not at all on a linear layer (docs/theory.md (S6))."""
     derivative = np.zeros_like(z)
     derivative[problem.n_angles:] = -LN10 * problem.split(z)[1].T.ravel() / problem.softness
+    derivative[problem.n_angles:] -= LN10 * problem.softness_slope(z)
     return derivative
 
 

@@ -8,6 +8,9 @@ are solved together by Newton's method:
     R_L = I_L + beta I_S - 8/3 = 0          at the liquid-vapour nodes,
     R_S = u / softness - G t(u, interface)  at the solid nodes,
 
+(on a solid at finite strain ``G t`` becomes ``D(softness t) / softness``, the nodes'
+displacement under the traction: docs/theory.md (S4)),
+
 ``u = (u_x, u_z)`` the surface displacement on fixed material nodes ``x``
 (the contact line is the material point x = 0), ``G`` the influence
 matrix of the layer (or half-space) for unit softness, ``t`` the traction
@@ -145,11 +148,13 @@ class ElasticSolid:
     take the polygon's vertex deficit (D16) out of their stress.  ``symmetric``: the load
     is mirror-symmetric about the axis at node 0 (a drop): the influence matrix folds the
     images onto the nodes, the axis's normal is vertical and its continuum stress comes
-    through the mirror image of node 1.
+    through the mirror image of node 1.  ``response(x, h_over_a)``, if given, builds the
+    solid's response to nodal tractions instead of :class:`LinearSurface` of ``G`` (a
+    solid at finite strain, docs/theory.md (S4)-(S6)).
     """
 
     def __init__(self, x, c, theta_Y, gamma_SV, h_over_a, extent, resolution, dft_extent,
-                 deficit=False, symmetric=False):
+                 deficit=False, symmetric=False, response=None):
         self.x, self.c = x, c
         self.n_solid = len(x)
         self.symmetric = symmetric
@@ -160,6 +165,7 @@ class ElasticSolid:
         gamma_SL = gamma_SV - math.cos(theta_Y)
         self.tension = np.where(self.wet, gamma_SL, gamma_SV)
         self.G = (folded_influence if symmetric else influence)(x, h_over_a, extent)
+        self.response = LinearSurface(self.G) if response is None else response(x, h_over_a)
         self.field = np.abs(x) <= max(NEAR_FIELD_EXTENT, dft_extent)
         self.depth = np.abs(x) <= max(DEPTH_EXTENT, dft_extent)
         self.laplace = ~self.dft
@@ -300,6 +306,24 @@ def solid_reach(extent, h_over_a, softness, tensions):
     return max(extent, HALF_SPACE_REACH * elastocapillary_length(softness, max(tensions)))
 
 
+class LinearSurface:
+    """The linear layer seen from its surface nodes: ``u = softness G t`` (E7), so that
+    ``D / s = G t`` whatever the softness (the interface of
+    :class:`wetsim.physics.finite_strain.NeoHookeanSurface`, docs/theory.md (S4)-(S6))."""
+
+    def __init__(self, G):
+        self.G = G
+
+    def displacement(self, t, softness):
+        return self.G @ t
+
+    def compliance(self, t, softness):
+        return self.G
+
+    def softness_slope(self, t, softness):
+        return 0.0
+
+
 def influence(x, h_over_a, extent):
     """The layer's influence matrix at unit softness on the nodes ``x`` (E7)."""
     return influence_matrix(x, h_over_a, 1.0, ref_length=extent)
@@ -369,16 +393,16 @@ class WedgeLiquid:
     def columns(self, problem, f, rows_x, rows_z, ray_interface, ray_sigma):
         """The columns of the interface's unknowns, from the rows differentiated with
         respect to the points (the contact line's share added to its point, in place)."""
-        ray = self.ray_column(problem, f.local, f.liquid, ray_interface["lv"],
-                              ray_sigma["lv"])
+        ray = self.ray_column(problem, f, ray_interface["lv"], ray_sigma["lv"])
         return self.system.chain(rows_x, rows_z, f.angles, {"lv": ray})
 
-    def ray_column(self, problem, P, liquid, d_lv, d_sigma):
-        """dR/d(far-ray angle), exact: the ray turns the liquid's outgoing ray only, which
-        moves ``I_L`` at the interface nodes (``d_lv``), the DFT stress at the field nodes
-        (``d_sigma``, both from :meth:`wetsim.numerics.assembly.InterfaceSystem.point_rows`)
-        and (vectorial) ``F``; ``t`` is linear in both."""
-        solid = problem.solid
+    def ray_column(self, problem, f, d_lv, d_sigma):
+        """dR/d(far-ray angle) at the fields ``f``, exact: the ray turns the liquid's
+        outgoing ray only, which moves ``I_L`` at the interface nodes (``d_lv``), the DFT
+        stress at the field nodes (``d_sigma``, both from
+        :meth:`wetsim.numerics.assembly.InterfaceSystem.point_rows`) and (vectorial) ``F``;
+        ``t`` is linear in both."""
+        solid, P = problem.solid, f.local
         dsigma = np.zeros(solid.n_solid)
         dsigma[solid.field] = d_sigma
         dF = None
@@ -386,8 +410,8 @@ class WedgeLiquid:
             dF = np.zeros(solid.n_solid)
             _, normals = surface_frames(P)
             dF[solid.depth] = -liquid_solid_ratio(self.theta_Y) * depth_line_ray_turn(
-                liquid, P[solid.depth], normals[solid.depth], DEPTH_RULE)
-        return np.concatenate([d_lv, problem.elastic_rows(P, dsigma, dF)])
+                f.liquid, P[solid.depth], normals[solid.depth], DEPTH_RULE)
+        return np.concatenate([d_lv, problem.elastic_rows(f, dsigma, dF)])
 
     def rigid_start(self, problem):
         """The equilibrium interface on the undeformed solid (a rigid wedge's solve)."""
@@ -427,13 +451,20 @@ class ElasticProblem:
 
     @classmethod
     def wedge(cls, theta_Y, gamma_SV, softness, h_over_a, resolution, transmission="normal",
-              horizontal_displacement=False, along=None):
+              horizontal_displacement=False, along=None, response=None):
         """The semi-infinite wedge: solid nodes graded from the line on both sides out to
         the resolution's solid extent (:meth:`wetsim.cases.resolution.Resolution.solid_extent`,
         the half-space's gauge; on the half-space further, :func:`solid_reach`),
         the free interface of :class:`WedgeLiquid`.  ``along``: the nodes follow the rule
         along this deformed surface (:meth:`surface_arclengths` of a solution, docs/theory.md
-        (M3e)) instead of the material coordinate."""
+        (M3e)) instead of the material coordinate.  ``response(x, h_over_a)``, if given,
+        builds the solid's response to nodal tractions on its nodes instead of the linear
+        layer's (:class:`LinearSurface`; e.g. the neo-Hookean layer of
+        :class:`wetsim.physics.finite_strain.NeoHookeanSurface`, whose surface is ``X + u``,
+        so it takes ``horizontal_displacement``)."""
+        if response is not None and not horizontal_displacement:
+            raise ValueError("a solid at finite strain moves its surface by u_x too "
+                             "(horizontal_displacement=True)")
         dft_extent = resolution.dft_extent
         extent = resolution.solid_extent(h_over_a)
         reach = solid_reach(extent, h_over_a, softness,
@@ -446,7 +477,8 @@ class ElasticProblem:
                     for face in ("wet", "dry"))
         # the contact line is node c, at x = 0
         solid = ElasticSolid(np.concatenate([-wet[:0:-1], dry]), len(wet) - 1, theta_Y,
-                             gamma_SV, h_over_a, extent, resolution, dft_extent)
+                             gamma_SV, h_over_a, extent, resolution, dft_extent,
+                             response=response)
         return cls(theta_Y, gamma_SV, softness, resolution, solid,
                    WedgeLiquid(theta_Y, resolution, solid), transmission,
                    horizontal_displacement)
@@ -522,14 +554,27 @@ class ElasticProblem:
             traction += self.vectorial_part(P, F)
         return traction
 
-    def elastic_rows(self, P, dsigma, dF=None):
-        """``-G dt`` for a change ``dsigma`` of the stress (and ``dF`` of the depth field):
-        how the elastic rows ``u / softness - G t`` move with it, ``t`` being linear in
-        both."""
-        dt = -dsigma[:, None] * self.solid.normals(P)
+    def elastic_rows(self, f, dsigma, dF=None):
+        """``-C dt`` for a change ``dsigma`` of the stress (and ``dF`` of the depth field) of
+        the state's fields ``f``: how the elastic rows ``u / softness - D / softness`` move
+        with it, ``t`` being linear in both (:meth:`compliance`)."""
+        dt = -dsigma[:, None] * self.solid.normals(f.local)
         if dF is not None:
-            dt += self.vectorial_part(P, dF)
-        return -self.solid.G @ dt.T.ravel()
+            dt += self.vectorial_part(f.local, dF)
+        return -self.compliance(f) @ dt.T.ravel()
+
+    def compliance(self, f):
+        """``d(D / softness)/dt`` at the traction of the fields ``f``: the influence matrix
+        ``G`` of the linear layer, the tangent surface compliance of a finite-strain one
+        (docs/theory.md (S5))."""
+        t = self.traction(f.local, f.sigma, f.F)
+        return self.solid.response.compliance(t.T.ravel(), self.softness)
+
+    def softness_slope(self, z):
+        """``softness d(D / softness)/d softness`` at the state ``z``: 0 for the linear
+        layer, whose ``D / softness = G t`` (docs/theory.md (S6))."""
+        return self.solid.response.softness_slope(self.traction_at(z).T.ravel(),
+                                                  self.softness)
 
     def depth_field(self, P, liquid):
         """``F`` at the solid nodes: the depth integral near the line, its flat limit beyond.
@@ -584,7 +629,8 @@ class ElasticProblem:
     def residual(self, z):
         f = self.fields(z)
         t = self.traction_at(z)
-        r_S = f.u.T.ravel() / self.softness - self.solid.G @ t.T.ravel()
+        r_S = (f.u.T.ravel() / self.softness
+               - self.solid.response.displacement(t.T.ravel(), self.softness))
         return np.concatenate([f.r_L, r_S])
 
     def jacobian(self, z):
@@ -621,8 +667,9 @@ class ElasticProblem:
             self._vectorial_derivatives(P, f.F, dt)
             self._depth_derivatives(P, liquid, system.vertex_points("liquid")[0], dt)
         dt = dt.reshape(2 * ns, 2, n_points)
-        rows_x[ni:] = -solid.G @ dt[:, 0]
-        rows_z[ni:] = -solid.G @ dt[:, 1]
+        compliance = self.compliance(f)
+        rows_x[ni:] = -compliance @ dt[:, 0]
+        rows_z[ni:] = -compliance @ dt[:, 1]
 
         # chain rule to the unknowns (the liquid hangs on the contact line, node c); the
         # line's own displacement translates the whole picture, which moves nothing but

@@ -88,7 +88,7 @@ class CapLiquid:
                                                 self.cap_points, self.c)
         columns[:self.n_unknowns - 1, -1] = 1.0 / self.half_width
         columns[self.n_unknowns:, -1] = problem.elastic_rows(
-            f.local, problem.solid.wet / self.half_width)
+            f, problem.solid.wet / self.half_width)
         return columns
 
     def rigid_start(self, problem):
