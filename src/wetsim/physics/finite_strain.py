@@ -11,17 +11,22 @@ Finite elements of scikit-fem on a mesh of the reference layer ``[-L, L] x [-h, 
   normal and tangent (S3), as the DFT's stress acts on the deformed solid;
 * the base and the sides held (displacement given there, zero by default), the top free;
 * a tensor mesh graded towards the contact line (the origin) and the surface, from
-  ``tip_size`` by a constant ``growth`` (:func:`layer_mesh`).
+  ``tip_size`` by a constant ``growth`` (:func:`layer_mesh`), or a quality mesh whose top
+  vertices are the coupled solver's solid nodes, graded from them (:func:`surface_mesh`).
 
 At ``u = 0`` the tangent is the incompressible linear layer of section 3, whose
 Green's functions :mod:`wetsim.kernels.layer` writes in closed form: the tests compare the
-two.  The coupled solver does not use this module yet (issue 27).
+two.  :class:`NeoHookeanSurface` is the layer seen from the solid nodes, as the coupled
+solver sees an elastic response (docs/theory.md (S4)-(S6)): the displacement that nodal
+tractions give, and its derivative, the tangent surface compliance.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse.linalg
 import skfem
+import triangle
 from skfem.helpers import ddot, det, eye, inv, mul, transpose
 
 #: The shear modulus of the incompressible solid, mu = E/3, in units of E.
@@ -29,6 +34,23 @@ SHEAR_MODULUS = 1.0 / 3.0
 #: Gauss orders of the element integrals and of the surface load.
 INTERIOR_ORDER = 4
 SURFACE_ORDER = 8
+#: :func:`surface_mesh` at refinement r: every segment between solid nodes cut into 2^r
+#: edges, the elements' size growing as ``spacing + (GROWTH - 1) d / 2^r`` with the distance
+#: d from the line (``spacing`` the edges' at the line), at most ``MAX_SIZE_IN_H / 2^r``
+#: thicknesses; the layer reaches ``MARGIN_IN_H`` thicknesses beyond the last solid node,
+#: where its sides are held; no angle below ``MIN_ANGLE`` degrees.  REFINEMENT is the
+#: coupled solver's (docs/theory.md (S5): its surface compliance within 2e-4 of the kernel).
+GROWTH = 1.5
+MAX_SIZE_IN_H = 0.25
+MARGIN_IN_H = 2.0
+MIN_ANGLE = 30.0
+REFINEMENT = 1
+MESH_PASSES = 20
+#: :class:`NeoHookeanSurface`: Newton on the layer stops when its step is below this
+#: fraction of the largest displacement; a stale tangent is refreshed when a step is not
+#: half the last, and the solve gives up after MAX_ITERATIONS steps.
+TOLERANCE = 1e-12
+MAX_ITERATIONS = 40
 
 
 def graded_positions(extent, tip_size, growth, max_size):
@@ -60,6 +82,57 @@ def layer_mesh(thickness, half_width, tip_size, growth=1.25, max_size=None):
     x = graded_positions(half_width, tip_size, growth, max_size)
     z = graded_positions(thickness, tip_size, growth, max_size)
     return skfem.MeshTri.init_tensor(np.concatenate([-x[:0:-1], x]), -z[::-1])
+
+
+def surface_mesh(x_nodes, thickness, refinement=REFINEMENT, margin=None):
+    """A quality triangle mesh of the layer ``[-L, L] x [-thickness, 0]`` whose top vertices
+    include the solid nodes ``x_nodes`` (increasing, the line at 0), graded from them.
+
+    At ``refinement`` r the top holds 2^r edges between consecutive nodes (more where
+    they are longer than the largest element); inside, an element's area is at most that
+    of the equilateral triangle of side ``spacing + (GROWTH - 1) d / 2^r`` (``spacing``
+    the top's least edge, ``d`` the distance from the line), capped at ``MAX_SIZE_IN_H /
+    2^r`` thicknesses, by Shewchuk's Triangle (constrained Delaunay refinement).  ``L``
+    is the last node's distance plus ``margin`` (``MARGIN_IN_H`` thicknesses).
+    """
+    x_nodes = np.asarray(x_nodes, dtype=float)
+    division = 2 ** int(refinement)
+    growth = 1.0 + (GROWTH - 1.0) / division
+    max_size = MAX_SIZE_IN_H * thickness / division
+    margin = MARGIN_IN_H * thickness if margin is None else margin
+    if not (thickness > 0 and refinement >= 0 and margin > 0
+            and np.all(np.diff(x_nodes) > 0)):
+        raise ValueError("thickness, margin > 0, refinement >= 0, increasing nodes")
+    spacing = float(np.min(np.diff(x_nodes))) / division
+    half_width = float(np.max(np.abs(x_nodes))) + margin
+    shares = np.arange(division) / division
+    top = np.concatenate([[-half_width],
+                          (x_nodes[:-1, None] + shares * np.diff(x_nodes)[:, None]).ravel(),
+                          x_nodes[-1:], [half_width]])
+    n = len(top)
+    vertices = np.vstack([np.column_stack([top, np.zeros(n)]),
+                          [[half_width, -thickness], [-half_width, -thickness]]])
+    segments = np.array([[k, k + 1] for k in range(n + 1)] + [[n + 1, 0]])
+    mesh = triangle.triangulate({"vertices": vertices, "segments": segments},
+                                f"pq{MIN_ANGLE:g}a{_equilateral_area(max_size):.17g}")
+    for _ in range(MESH_PASSES):
+        corners = mesh["vertices"][mesh["triangles"]]
+        edge_1, edge_2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
+        area = 0.5 * np.abs(edge_1[:, 0] * edge_2[:, 1] - edge_1[:, 1] * edge_2[:, 0])
+        distance = np.hypot(*corners.mean(axis=1).T)
+        target = _equilateral_area(np.minimum(spacing + (growth - 1.0) * distance, max_size))
+        if np.all(area <= target):
+            break
+        mesh["triangle_max_area"] = np.where(area > target, target, -1.0)
+        mesh = triangle.triangulate(mesh, f"rpq{MIN_ANGLE:g}a")
+    else:
+        raise RuntimeError(f"the layer's mesh meets its sizes in no {MESH_PASSES} passes")
+    return skfem.MeshTri(np.ascontiguousarray(mesh["vertices"].T),
+                         np.ascontiguousarray(mesh["triangles"].T))
+
+
+def _equilateral_area(side):
+    return np.sqrt(3.0) / 4.0 * np.asarray(side) ** 2
 
 
 def _kinematics(w):
@@ -152,19 +225,28 @@ class NeoHookeanLayer:
         u, p = self.basis.interpolate(state)
         return {"u": u, "p": p}
 
+    def internal_forces(self, state):
+        """The internal part of (S1), at every unknown."""
+        with np.errstate(under="ignore"):     # basis functions far from their support
+            return _internal_forces(self.mu).assemble(self.basis, **self.fields(state))
+
+    def tangent(self, state):
+        """(S2) at ``state``: the derivative of :meth:`internal_forces`."""
+        with np.errstate(under="ignore"):
+            return _tangent(self.mu).assemble(self.basis, **self.fields(state))
+
     def residual(self, state, load, follower=False):
         """(S1) minus the surface load, at every unknown."""
-        w = self.fields(state)
         surface = self.top.interpolate(state)[0]
-        with np.errstate(under="ignore"):     # basis functions far from their support
-            return (_internal_forces(self.mu).assemble(self.basis, **w)
+        with np.errstate(under="ignore"):
+            return (self.internal_forces(state)
                     - _surface_load(load, follower).assemble(self.top, u=surface))
 
     def jacobian(self, state, load, follower=False):
         """(S2), minus the follower load's derivative if the load follows the surface."""
-        with np.errstate(under="ignore"):
-            K = _tangent(self.mu).assemble(self.basis, **self.fields(state))
-            if follower:
+        K = self.tangent(state)
+        if follower:
+            with np.errstate(under="ignore"):
                 K = K - _surface_load_tangent(load).assemble(self.top)
         return K
 
@@ -225,3 +307,133 @@ class NeoHookeanLayer:
         """The pressure ``p`` at ``points`` (2, N)."""
         (_, _), (p, bp) = self.basis.split(state)
         return bp.probes(np.asarray(points, dtype=float)) @ p
+
+
+@skfem.BilinearForm
+def _hat_work(u, v, q, w):
+    """The work of a traction ``u`` (piecewise linear on the top) on a test pair ``(v, q)``."""
+    return u[0] * v[0] + u[1] * v[1]
+
+
+class NeoHookeanSurface:
+    """The neo-Hookean layer seen from the solid nodes ``x`` of the coupled solver, as it sees
+    an elastic response (docs/theory.md (S4)-(S6)).
+
+    Tractions ``t`` (gamma/a per reference length) at the nodes, piecewise linear between
+    them and zero beyond the last, as the linear kernel's hats (E7), ordered ``(t_x...,
+    t_z...)`` as the influence matrix takes them.  At softness ``s`` the layer (stresses in
+    E, lengths in a) carries ``T = s t`` (S4); :meth:`displacement` is the nodes'
+    displacement ``D`` over ``s``, which for the linear layer is ``G t``; :meth:`compliance`
+    its derivative with respect to ``t``, ``dD/dT`` (S5), the tangent surface compliance
+    that takes the influence matrix's place; :meth:`softness_slope` ``s d(D/s)/ds`` (S6).
+
+    Each state is solved by Newton from the last one, on the tangent of the last
+    compliance while it converges fast, and kept for the tractions it was solved for.
+    """
+
+    def __init__(self, x, h_over_a, refinement=REFINEMENT):
+        x = np.asarray(x, dtype=float)
+        mesh = surface_mesh(x, h_over_a, refinement)
+        self.layer = layer = NeoHookeanLayer(mesh)
+        on_top = np.flatnonzero(mesh.p[1] == 0.0)
+        on_top = on_top[np.argsort(mesh.p[0, on_top])]
+        top_x = mesh.p[0, on_top]
+        vertex = on_top[np.searchsorted(top_x, x)]       # the mesh's vertex of each node
+        if not np.array_equal(mesh.p[0, vertex], x):
+            raise RuntimeError("the layer's mesh lost a solid node from its surface")
+        hats = skfem.FacetBasis(mesh, skfem.ElementVector(skfem.ElementTriP1()),
+                                facets=mesh.facets_satisfying(lambda p: p[1] == 0.0),
+                                intorder=SURFACE_ORDER)
+        with np.errstate(under="ignore"):
+            work = _hat_work.assemble(hats, layer.top).tocsc()
+        # the nodes' hats at the mesh's top vertices (zero beyond the last node)
+        values = np.column_stack([np.interp(top_x, x, column, left=0.0, right=0.0)
+                                  for column in np.eye(len(x))])
+        free = layer.free
+        self.load = np.hstack([(work[:, hats.nodal_dofs[comp, on_top]] @ values)[free]
+                               for comp in (0, 1)])          # (free dofs, 2 N)
+        position = np.full(layer.basis.N, -1)
+        position[free] = np.arange(len(free))
+        self.read = np.concatenate([position[layer.basis.nodal_dofs[comp, vertex]]
+                                    for comp in (0, 1)])      # the nodes' u_x, u_z
+        if np.any(self.read < 0):
+            raise RuntimeError("a solid node is held by the layer's boundary")
+        self.n_dofs = layer.basis.N
+        self._state = layer.rest_state()
+        self._key = np.zeros(2 * len(x)).tobytes()
+        self._factor = None            # (state, LU) of a tangent
+        self._compliance = None        # (key, matrix)
+
+    def _refresh(self, state):
+        """The LU factors of the tangent (S2) at ``state``, on the free unknowns."""
+        free = self.layer.free
+        matrix = self.layer.tangent(state)[free][:, free].tocsc()
+        self._factor = (state.copy(), scipy.sparse.linalg.splu(matrix))
+
+    def _solved(self, T):
+        """The layer's state under the nodal tractions ``T`` (units of E), or None where
+        Newton does not converge (a state that the coupled solver backtracks from)."""
+        key = T.tobytes()
+        if key == self._key:
+            return self._state
+        free = self.layer.free
+        force = self.load @ T
+        state = self._state.copy()
+        last = np.inf
+        for _ in range(MAX_ITERATIONS):
+            if self._factor is None:
+                self._refresh(state)
+            step = self._factor[1].solve(self.layer.internal_forces(state)[free] - force)
+            if not np.all(np.isfinite(step)):
+                return None
+            state[free] -= step
+            size = float(np.max(np.abs(step)))
+            if size <= TOLERANCE * max(float(np.max(np.abs(state[free][self.read]))), 1e-300):
+                self._state, self._key = state, key
+                return state
+            if size > 0.5 * last:
+                self._factor = None      # converging slowly on a stale tangent
+            last = size
+        return None
+
+    def displacement(self, t, softness):
+        """``D / s`` (2 N,): the nodes' displacement (a) under ``t`` at softness ``s``, over
+        ``s``; NaN where the layer has no state near the last."""
+        state = self._solved(softness * np.asarray(t, dtype=float))
+        if state is None:
+            return np.full(len(self.read), np.nan)
+        return state[self.layer.free][self.read] / softness
+
+    def compliance(self, t, softness):
+        """``dD/dT`` (2 N, 2 N) at ``T = s t`` (S5): the tangent at the solved state,
+        condensed onto the nodes (one solve per traction component of a node)."""
+        T = softness * np.asarray(t, dtype=float)
+        key = T.tobytes()
+        if self._compliance is not None and self._compliance[0] == key:
+            return self._compliance[1]
+        state = self._solved(T)
+        if state is None:
+            return np.full((len(self.read), len(self.read)), np.nan)
+        if self._factor is None or not np.array_equal(self._factor[0], state):
+            self._refresh(state)
+        matrix = self._factor[1].solve(self.load)[self.read]
+        self._compliance = (key, matrix)
+        return matrix
+
+    def softness_slope(self, t, softness):
+        """``s d(D/s)/ds = (dD/dT) t - D/s`` at ``T = s t`` (S6); 0 for a linear layer."""
+        t = np.asarray(t, dtype=float)
+        return self.compliance(t, softness) @ t - self.displacement(t, softness)
+
+    def largest_stretch(self, t, softness):
+        """The largest principal stretch in the layer under ``t`` at softness ``s`` (at the
+        quadrature points: the square root of the larger eigenvalue of ``F^T F``)."""
+        state = self._solved(softness * np.asarray(t, dtype=float))
+        if state is None:
+            raise RuntimeError("the layer has no state under these tractions")
+        F = _kinematics(self.layer.fields(state))[0]
+        c11 = F[0, 0] ** 2 + F[1, 0] ** 2
+        c22 = F[0, 1] ** 2 + F[1, 1] ** 2
+        c12 = F[0, 0] * F[0, 1] + F[1, 0] * F[1, 1]
+        largest = 0.5 * (c11 + c22) + np.sqrt(0.25 * (c11 - c22) ** 2 + c12 ** 2)
+        return float(np.sqrt(np.max(largest)))
