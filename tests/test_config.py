@@ -372,6 +372,9 @@ DOCUMENTED_KEYS = {
                      {**ELASTIC, "transmission": ["normal", "vectorial"]}),
     "horizontal_displacement": (("studies", "s", "substrate"),
                                 {**ELASTIC, "horizontal_displacement": True}),
+    "elasticity": (("studies", "s"), {"theta_Y": 0.96, "gamma_SV": 1.0, "models": ["dft"],
+                                      "substrate": {**ELASTIC, "h_over_a": 10,
+                                                    "elasticity": "neo_hookean"}}),
     # resolution: presets, explicit values over a preset, a target error
     **{f"resolution={name}": (("studies", "s", "resolution"), name)
        for name in ("fast", "default", "accurate", "coarse", "fine")},
@@ -586,3 +589,46 @@ def test_the_default_run_holds_what_the_user_asked_for_and_the_paper_is_a_target
     assert set(merged["convergence"]["cases"]) == set(
         row["label"] for row in measured_rows())          # the shipped table's cases
     assert merged["convergence"]["ladders"] == DEFAULT["convergence"]["ladders"]
+
+
+NEO_HOOKEAN = {"theta_Y": 0.96, "gamma_SV": 1.0, "model": "dft",
+               "substrate": {"kind": "elastic", "softness": 10.0, "h_over_a": 1000.0,
+                             "elasticity": "neo_hookean"}}
+
+
+@pytest.mark.parametrize("edit, words", [
+    ({"substrate": {"elasticity": "hookean"}},
+     ["substrate.elasticity = 'hookean'", "linear, neo_hookean"]),
+    ({"model": "analytic"}, ["substrate.elasticity = neo_hookean needs model dft"]),
+    ({"substrate": {"h_over_a": math.inf}}, ["needs a finite", "h_over_a in (0, inf)"]),
+    ({"substrate": {"horizontal_displacement": False}},
+     ["horizontal_displacement: false is not allowed with elasticity neo_hookean"]),
+    ({"drop": {"half_width": 100.0}}, ["a drop on a neo-Hookean layer"]),
+])
+def test_a_neo_hookean_solid_outside_its_reach_is_refused(edit, words):
+    """Finite strain is the dft model's, on a finite layer, its surface X + u, no drop."""
+    mapping = copy.deepcopy(NEO_HOOKEAN)
+    for key, value in edit.items():
+        if isinstance(value, dict) and key in mapping:
+            mapping[key].update(value)
+        else:
+            mapping[key] = value
+    with pytest.raises(ParameterError) as error:
+        case_from_mapping(mapping)
+    for word in words:
+        assert word in str(error.value)
+
+
+def test_the_elasticity_names_a_neo_hookean_case_and_leaves_linear_ones_alone():
+    """A neo-Hookean case says so in its file name and moves its surface by u_x; a linear
+    case named ``linear`` is the case that never named it (same identity, same file)."""
+    neo = case_from_mapping(NEO_HOOKEAN)
+    assert neo.substrate.horizontal_displacement
+    assert "elastic-normal-ux-neohookean_s10_h1000" in neo.case_id()
+    plain = copy.deepcopy(NEO_HOOKEAN)
+    del plain["substrate"]["elasticity"]
+    named = copy.deepcopy(plain)
+    named["substrate"]["elasticity"] = "linear"
+    assert case_from_mapping(named).digest() == case_from_mapping(plain).digest()
+    assert case_from_mapping(named).case_id() == case_from_mapping(plain).case_id()
+    assert case_from_mapping(neo.to_mapping()) == neo

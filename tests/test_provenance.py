@@ -179,17 +179,19 @@ def package_copy(tmp_path):
     return copy
 
 
+#: The coupled solvers of the elastic layer: linear (a wedge, a drop) and neo-Hookean.
+ELASTIC_DFT = {"dft_elastic", "dft_elastic_drop", "dft_elastic_neo_hookean"}
+
+
 @pytest.mark.parametrize("module, changed", [
-    ("wetsim.kernels.layer", {"dft_elastic", "dft_elastic_drop", "continuum"}),
-    ("wetsim.physics.interface", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
-                                  "dft_elastic_drop"}),
-    ("wetsim.numerics.assembly", {"dft_rigid", "dft_elastic", "dft_lens", "dft_drop",
-                                  "dft_elastic_drop"}),
+    ("wetsim.kernels.layer", ELASTIC_DFT | {"continuum"}),
+    ("wetsim.physics.interface", ELASTIC_DFT | {"dft_rigid", "dft_lens", "dft_drop"}),
+    ("wetsim.numerics.assembly", ELASTIC_DFT | {"dft_rigid", "dft_lens", "dft_drop"}),
     ("wetsim.physics.lens", {"dft_lens"}),
     ("wetsim.physics.drop", {"dft_drop", "dft_elastic_drop"}),
-    ("wetsim.physics.wedge", {"analytic", "dft_lens", "continuum", "dft_elastic",
-                              "dft_elastic_drop"}),
-    ("wetsim.physics.continuum", {"continuum", "dft_elastic", "dft_elastic_drop"}),
+    ("wetsim.physics.wedge", ELASTIC_DFT | {"analytic", "dft_lens", "continuum"}),
+    ("wetsim.physics.continuum", ELASTIC_DFT | {"continuum"}),
+    ("wetsim.physics.finite_strain", {"dft_elastic_neo_hookean"}),
     ("wetsim.cases.solver", set(SOLVERS)),
     ("wetsim.outputs.common", set()),
     ("wetsim.studies.scenes", set()),

@@ -67,8 +67,11 @@ properties:
               description: how the capillary stress reaches the solid (docs/theory.md 4)
             horizontal_displacement:
               type: boolean
-              default: false
-              description: "dft: move the surface by u_x too (default: heights u_z(x), the paper's model)"
+              description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model; true with neo_hookean)"
+            elasticity:
+              enum: [linear, neo_hookean]
+              default: linear
+              description: "the solid's law: linear (the paper's) or the incompressible neo-Hookean layer at finite strain (dft, finite h_over_a; docs/theory.md 3.5)"
   drop:
     type: object
     additionalProperties: false

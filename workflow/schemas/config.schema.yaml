@@ -202,7 +202,10 @@ $defs:
                   then: {enum: [normal, vectorial]}
                 horizontal_displacement:
                   type: boolean
-                  description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model)"
+                  description: "dft: move the surface by u_x too (default false: heights u_z(x), the paper's model; true with neo_hookean)"
+                elasticity:
+                  enum: [linear, neo_hookean]
+                  description: "the solid's law: linear (default, the paper's) or the incompressible neo-Hookean layer at finite strain (dft, finite h_over_a; docs/theory.md 3.5)"
 properties:
   scene:
     type: string

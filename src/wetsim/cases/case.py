@@ -68,8 +68,12 @@ MEMBRANES = ("linear", "exact")
 DFT_MAX_SOFTNESS = 1e5
 DFT_TRANSMISSIONS = ("normal", "vectorial")
 SUBSTRATES = ("rigid", "elastic", "liquid")
+#: The elastic solid's constitutive law: the paper's linear layer, or the incompressible
+#: neo-Hookean layer at finite strain (docs/theory.md section 3.5; dft model, finite h).
+ELASTICITIES = ("linear", "neo_hookean")
 #: Keys that an elastic substrate has and a liquid one has not.
-ELASTIC_KEYS = ("softness", "h_over_a", "transmission", "horizontal_displacement")
+ELASTIC_KEYS = ("softness", "h_over_a", "transmission", "horizontal_displacement",
+                "elasticity")
 
 
 @dataclass(frozen=True)
@@ -88,6 +92,7 @@ class Elastic:
     h_over_a: float = math.inf
     transmission: str = "normal"
     horizontal_displacement: bool = False   # dft: move the surface by u_x too (else heights)
+    elasticity: str = "linear"              # or neo_hookean (finite strain)
     kind: str = field(default="elastic", init=False)
 
 
@@ -196,6 +201,8 @@ class Case:
         mapping = self.to_mapping()
         if self.drop is None:
             del mapping["drop"]
+        if mapping["substrate"].get("elasticity") == "linear":
+            del mapping["substrate"]["elasticity"]      # the paper's, as before it had a name
         if self.line_force is None:
             del mapping["line_force"], mapping["membrane"]
         if self.model == "continuum":
@@ -233,6 +240,8 @@ class Case:
             substrate = "liquid"
         else:
             moved = "-ux" if self.substrate.horizontal_displacement else ""
+            if self.substrate.elasticity != "linear":
+                moved += f"-{self.substrate.elasticity.replace('_', '')}"
             substrate = (f"elastic-{self.transmission}{moved}_s{format_value(self.softness)}"
                          f"_h{format_value(self.h_over_a)}")
             numbers += [self.softness, self.h_over_a]
@@ -367,6 +376,22 @@ def check_drop(case, where):
             f"(substrate.transmission: normal, horizontal_displacement: false) so far")
 
 
+def check_elasticity(case, where):
+    """A neo-Hookean solid is the dft model's, on a finite layer under a wedge (so far)."""
+    if case.substrate.kind != "elastic" or case.substrate.elasticity == "linear":
+        return
+    elasticity = f"{where}.substrate.elasticity = {case.substrate.elasticity}"
+    if case.model != "dft":
+        raise ParameterError(f"{elasticity} needs model dft (the {case.model} model is the "
+                             f"linear layer's); use elasticity linear")
+    if not math.isfinite(case.h_over_a):
+        raise ParameterError(f"{elasticity} needs a finite {where}.substrate.h_over_a in "
+                             f"(0, inf) (the finite-element layer has a base)")
+    if case.drop is not None:
+        raise ParameterError(f"{elasticity}: a drop on a neo-Hookean layer is not built "
+                             f"yet; remove {where}.drop or use elasticity linear")
+
+
 def refuse_solid_keys(mapping, where):
     """A liquid substrate has none of a solid's keys: refuse the first, by name and why."""
     for key in (*ELASTIC_KEYS, "theta_S"):
@@ -377,8 +402,7 @@ def refuse_solid_keys(mapping, where):
 
 
 def substrate_from_mapping(mapping, where):
-    check_keys(mapping, {"kind", "theta_S", "softness", "h_over_a", "transmission",
-                         "horizontal_displacement"}, where)
+    check_keys(mapping, {"kind", "theta_S", *ELASTIC_KEYS}, where)
     kind = check_choice(mapping.get("kind"), SUBSTRATES, f"{where}.kind")
     if kind == "liquid":
         refuse_solid_keys(mapping, where)
@@ -387,12 +411,19 @@ def substrate_from_mapping(mapping, where):
     if kind == "rigid":
         check_keys(mapping, {"kind", "theta_S"}, where)
         return Rigid(check_number("theta_S", mapping.get("theta_S", math.pi), f"{where}.theta_S"))
-    check_keys(mapping, {"kind", "softness", "h_over_a", "transmission",
-                         "horizontal_displacement"}, where)
-    horizontal = mapping.get("horizontal_displacement", False)
+    check_keys(mapping, {"kind", *ELASTIC_KEYS}, where)
+    elasticity = check_choice(mapping.get("elasticity", "linear"), ELASTICITIES,
+                              f"{where}.elasticity")
+    finite_strain = elasticity != "linear"
+    horizontal = mapping.get("horizontal_displacement", finite_strain)
     if not isinstance(horizontal, bool):
         raise ParameterError(f"{where}.horizontal_displacement: expected true or false, "
                              f"got {horizontal!r}")
+    if finite_strain and not horizontal:
+        raise ParameterError(
+            f"{where}.horizontal_displacement: false is not allowed with elasticity "
+            f"{elasticity} (a solid at finite strain moves its surface to X + u; true, "
+            f"the default, or elasticity linear)")
     if "softness" not in mapping:
         raise ParameterError(f"{where}.softness is required for an elastic substrate")
     return Elastic(
@@ -401,6 +432,7 @@ def substrate_from_mapping(mapping, where):
         transmission=check_choice(mapping.get("transmission", "normal"), TRANSMISSIONS,
                                   f"{where}.transmission"),
         horizontal_displacement=horizontal,
+        elasticity=elasticity,
     )
 
 
@@ -433,6 +465,7 @@ def case_from_mapping(mapping, where="case"):
         line_force=line_force_from_mapping(mapping, f"{where}.line_force"),
         membrane=membrane_from_mapping(mapping, f"{where}.membrane"),
     )
+    check_elasticity(case, where)
     if case.drop is not None:
         check_drop(case, f"{where}.drop")
     if case.model == "continuum":

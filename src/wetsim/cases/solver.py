@@ -20,7 +20,7 @@ from threadpoolctl import ThreadpoolController
 
 from wetsim.cases.case import Case
 from wetsim.cases.resolution import DFT_EXTENT_RANGE, DFT_MAX_SPACING
-from wetsim.cases.status import LINEAR_ELASTICITY_LIMIT, STATUSES
+from wetsim.cases.status import LINEAR_ELASTICITY_LIMIT, NEO_HOOKEAN_STRETCH_LIMIT, STATUSES
 from wetsim.cases.validation import ParameterError
 from wetsim.kernels.layer import node_weights
 from wetsim.numerics import geometry
@@ -553,14 +553,29 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         values.update(compared)
         profiles.update(continuum_profile)
         notes += [note] if note else []
-    if gradient > LINEAR_ELASTICITY_LIMIT:
-        notes.insert(0, f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
-                        f"{LINEAR_ELASTICITY_LIMIT:g} on the surface")
+    notes[:0] = _material_notes(case, problem, gradient, traction)
     warning = "; ".join(notes)
     return CaseResult(case, values, converged=status == "converged",
                       residual=solution.residual, iterations=solution.iterations,
                       wall_time=time.perf_counter() - start, resolution=describe,
                       profiles=profiles, status=status, reason=reason, warning=warning)
+
+
+def _material_notes(case, problem, gradient, traction):
+    """Where the solid's model stops describing the material, in words: the linear layer
+    beyond ``LINEAR_ELASTICITY_LIMIT`` in ``|du/dx|``, the neo-Hookean one beyond
+    ``NEO_HOOKEAN_STRETCH_LIMIT`` in its largest principal stretch under the solution's
+    ``traction`` (a gel stiffens there)."""
+    if case.substrate.elasticity == "neo_hookean":
+        stretch = problem.solid.response.largest_stretch(traction.T.ravel(), case.softness)
+        if stretch > NEO_HOOKEAN_STRETCH_LIMIT:
+            return [f"beyond neo-Hookean elasticity: largest principal stretch {stretch:.3g} "
+                    f"> {NEO_HOOKEAN_STRETCH_LIMIT:g} in the solid"]
+        return []
+    if gradient > LINEAR_ELASTICITY_LIMIT:
+        return [f"outside linear elasticity: largest |du/dx| = {gradient:.3g} > "
+                f"{LINEAR_ELASTICITY_LIMIT:g} on the surface"]
+    return []
 
 
 def _elastic_wedge_values(case, problem, solution, coarse, coarser, truncated):
@@ -686,7 +701,17 @@ def _elastic_problem(case, resolution, along=None):
     return ElasticProblem.wedge(case.theta_Y, case.gamma_SV, case.softness, case.h_over_a,
                                 resolution, transmission=case.transmission,
                                 horizontal_displacement=case.substrate.horizontal_displacement,
-                                along=along)
+                                along=along, response=_finite_strain_response(case))
+
+
+def _finite_strain_response(case):
+    """The builder of the solid's response on its nodes for a solid at finite strain (the
+    neo-Hookean layer's finite elements, imported only for its cases, whose code hash alone
+    covers them), or None for the linear layer."""
+    if case.substrate.elasticity == "linear":
+        return None
+    from wetsim.physics.finite_strain import NeoHookeanSurface
+    return NeoHookeanSurface
 
 
 def _elastic_solve(case, resolution, deadline, progress, label, near=None, along=None,
@@ -875,6 +900,13 @@ SOLVERS = {
                            "wetsim.physics.interface", "wetsim.physics.stress",
                            "wetsim.numerics.geometry", "wetsim.cases.resolution",
                            "wetsim.physics.continuum", "wetsim.physics.corner")),
+    "dft_elastic_neo_hookean": Solver(solve_dft_elastic,
+                                      ("wetsim.physics.elastic", "wetsim.physics.finite_strain",
+                                       "wetsim.numerics.continuation", "wetsim.kernels.layer",
+                                       "wetsim.physics.transmission", "wetsim.physics.interface",
+                                       "wetsim.physics.stress", "wetsim.numerics.geometry",
+                                       "wetsim.cases.resolution", "wetsim.physics.continuum",
+                                       "wetsim.physics.corner")),
     "dft_lens": Solver(lambda case, deadline, progress: solve_dft_lens(case, deadline),
                        ("wetsim.physics.lens", "wetsim.numerics.assembly",
                         "wetsim.physics.interface", "wetsim.physics.stress",
@@ -895,14 +927,16 @@ SOLVERS = {
 def solver_name(case):
     """The key of :data:`SOLVERS` that solves ``case``: the analytic or continuum model; the
     DFT on a liquid (the lens), on a rigid solid or at zero softness (a wedge or a drop), or
-    on the elastic layer (a wedge or a drop)."""
+    on the elastic layer (a wedge or a drop; a wedge on the neo-Hookean layer)."""
     if case.model in ("analytic", "continuum"):
         return case.model
     if case.substrate.kind == "liquid":
         return "dft_lens"
     if case.substrate.kind == "rigid" or case.softness == 0.0:
         return "dft_rigid" if case.drop is None else "dft_drop"
-    return "dft_elastic" if case.drop is None else "dft_elastic_drop"
+    if case.drop is not None:
+        return "dft_elastic_drop"
+    return "dft_elastic" if case.substrate.elasticity == "linear" else "dft_elastic_neo_hookean"
 
 
 @functools.cache

@@ -19,3 +19,6 @@ STATUSES = (*NEWTON_STOPS, "continuation_stalled", "error", "interfaces_cross")
 #: largest |du/dx| on the surface exceeds this carries a ``warning`` (and is
 #: drawn hollow).
 LINEAR_ELASTICITY_LIMIT = 1.0
+#: The neo-Hookean solid describes elastomers and gels up to stretches of a few; a case
+#: whose largest principal stretch exceeds this carries a ``warning`` instead.
+NEO_HOOKEAN_STRETCH_LIMIT = 3.0

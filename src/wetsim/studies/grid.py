@@ -39,7 +39,8 @@ DEFAULT_TIME_LIMIT = 1800
 SWEPT_SUBSTRATE_KEYS = {"rigid": ("theta_S",),
                         "elastic": ("softness", "h_over_a", "transmission"),
                         "liquid": ()}
-FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement",), "liquid": ()}
+FIXED_SUBSTRATE_KEYS = {"rigid": (), "elastic": ("horizontal_displacement", "elasticity"),
+                        "liquid": ()}
 
 
 def grid_values(spec, where):
