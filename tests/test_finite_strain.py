@@ -7,12 +7,24 @@ the mesh's own convergence at its observed order.
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
+from wetsim.cases.resolution import PRESETS
 from wetsim.kernels.layer import displacement
-from wetsim.physics.finite_strain import SHEAR_MODULUS, NeoHookeanLayer, layer_mesh
+from wetsim.numerics.continuation import softness_derivative, solve_with_continuation
+from wetsim.physics.elastic import ElasticProblem, LinearSurface
+from wetsim.physics.finite_strain import (
+    GROWTH,
+    MAX_SIZE_IN_H,
+    SHEAR_MODULUS,
+    NeoHookeanLayer,
+    NeoHookeanSurface,
+    layer_mesh,
+    surface_mesh,
+)
 
 WIDTH = 0.5     # of the Gaussian load, in units of the thickness
 
@@ -126,3 +138,118 @@ def test_mesh_convergence_at_its_observed_order():
     xs = np.linspace(-8.0, 8.0, 32001)
     _, uz = displacement(xs, np.zeros_like(xs), load(xs)[0], 1.0, x_eval=x)
     assert np.max(np.abs(values[2] - uz)) < 2.0 * second
+
+
+# -- the layer seen from the coupled solver's solid nodes (docs/theory.md (S4)-(S6)) -----
+
+#: A small coupled wedge: a layer of 10 a, the fast preset's nodes out to 100 a.
+SMALL = replace(PRESETS["fast"], extent=100.0)
+H_SMALL = 10.0
+
+
+def small_wedge(softness, refinement=None, transmission="normal"):
+    """The small wedge on the linear layer (``refinement`` None) or on the neo-Hookean
+    layer meshed at ``refinement``."""
+    problem = ElasticProblem.wedge(0.96, 1.0, softness, H_SMALL, SMALL,
+                                   transmission=transmission, horizontal_displacement=True)
+    if refinement is not None:
+        problem.solid.response = NeoHookeanSurface(problem.x, H_SMALL, refinement)
+    return problem
+
+
+def test_the_surface_mesh_keeps_the_solid_nodes_and_its_sizes():
+    """Every solid node is a top vertex; no element is larger than its size rule allows, no
+    angle below 30 degrees less a rounding margin."""
+    x = small_wedge(0.1).x
+    mesh = surface_mesh(x, H_SMALL, refinement=1)
+    top = np.sort(mesh.p[0, mesh.p[1] == 0.0])
+    assert np.all(np.isin(x, top)) and top[0] < x[0] and top[-1] > x[-1]
+    assert np.all(np.diff(top)[np.abs(top[1:]) < x[-1]] <= 0.5 * np.diff(x).max() + 1e-12)
+    corners = mesh.p[:, mesh.t].transpose(2, 1, 0)             # element, corner, coord
+    sides = np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)
+    distance = np.hypot(*corners.mean(axis=1).T)
+    rule = np.minimum(0.5 * (np.diff(x).min() + (GROWTH - 1.0) * distance),
+                      0.5 * MAX_SIZE_IN_H * H_SMALL)
+    edge_1, edge_2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
+    area = 0.5 * np.abs(edge_1[:, 0] * edge_2[:, 1] - edge_1[:, 1] * edge_2[:, 0])
+    assert np.all(area <= math.sqrt(3.0) / 4.0 * rule**2 * (1 + 1e-9))
+    cosines = [np.clip(np.sum((corners[:, (k + 1) % 3] - corners[:, k])
+                              * (corners[:, (k + 2) % 3] - corners[:, k]), axis=1)
+                       / (sides[:, (k + 1) % 3] * sides[:, k]), -1, 1) for k in range(3)]
+    assert np.degrees(np.arccos(np.max(cosines))) > 29.0
+
+
+def test_the_compliance_at_rest_converges_to_the_kernels_influence_matrix():
+    """At u = 0 the tangent surface compliance (S5) is the linear layer's influence matrix
+    G (E7), closed form: under smooth tractions on the solid nodes (Gaussians of 0.2 a and
+    2 a, normal and tangential) the displacements agree to 3e-4 of their largest value
+    at the coupled solver's refinement 1, at least three times better than at 0."""
+    problem = small_wedge(0.1)
+    n = problem.n_solid
+    errors = []
+    for refinement in (0, 1):
+        compliance = NeoHookeanSurface(problem.x, H_SMALL, refinement).compliance(
+            np.zeros(2 * n), 0.1)
+        worst = 0.0
+        for width in (0.2, 2.0):
+            for component in (0, 1):
+                t = np.zeros(2 * n)
+                arg = np.minimum(problem.x**2 / (2 * width**2), 50.0)
+                t[component * n:(component + 1) * n] = np.where(arg < 50.0, np.exp(-arg), 0.0)
+                kernel = problem.solid.G @ t
+                worst = max(worst, np.max(np.abs(compliance @ t - kernel))
+                            / np.max(np.abs(kernel)))
+        errors.append(worst)
+    assert errors[1] < 3e-4 and errors[1] < errors[0] / 3.0
+
+
+@pytest.fixture(scope="module")
+def coupled():
+    """The small wedge on the neo-Hookean layer (the coarse mesh: the departure is the
+    constitutive law's on any mesh) and on the same mesh's linear tangent, at
+    softness 0.05 and 0.1 (strains 0.02 and 0.04): ``{softness: (neo, linear)}``, each a
+    (problem, solution) pair."""
+    out = {}
+    for softness in (0.05, 0.1):
+        neo = small_wedge(softness, refinement=0)
+        rest = neo.solid.response.compliance(np.zeros(2 * neo.n_solid), softness).copy()
+        linear = small_wedge(softness)
+        linear.solid.response = LinearSurface(rest)
+        out[softness] = tuple((problem, solve_with_continuation(problem, softness))
+                              for problem in (neo, linear))
+    return out
+
+
+def test_the_coupled_finite_strain_departs_from_linear_at_second_order(coupled):
+    """Coupled to the DFT, the neo-Hookean layer's displacement departs from that of its
+    own linear tangent by O(softness^2) (the strain is O(softness)): over softness^2 the
+    departure is the same at 0.05 and 0.1 to 10 %, and not small."""
+    departures = []
+    for softness, ((_, neo), (_, linear)) in coupled.items():
+        assert neo.converged and linear.converged
+        departures.append((neo.u - linear.u) / softness**2)
+    size = np.max(np.abs(departures[1]))
+    assert size > 1e-3 * np.max(np.abs(coupled[0.1][1][1].u)) / 0.1**2
+    assert np.max(np.abs(departures[0] - departures[1])) < 0.1 * size
+
+
+def test_the_coupled_jacobian_and_softness_derivative_are_consistent(coupled):
+    """(S5) and (S6) against central differences of the residual (S4) at the neo-Hookean
+    solution: along a random direction of the state, and in log-softness."""
+    problem, solution = coupled[0.1][0]
+    z = solution.z
+    direction = np.random.default_rng(7).standard_normal(len(z))
+    step = 1e-6
+    difference = (problem.residual(z + step * direction)
+                  - problem.residual(z - step * direction)) / (2 * step)
+    exact = problem.jacobian(z) @ direction
+    assert np.max(np.abs(difference - exact)) < 1e-5 * np.max(np.abs(exact))
+    derivative = softness_derivative(problem, z)
+    rows = []
+    for sign in (1.0, -1.0):
+        problem.softness = 0.1 * 10.0 ** (sign * step)
+        rows.append(problem.residual(z))
+    problem.softness = 0.1
+    difference = (rows[0] - rows[1]) / (2 * step)
+    assert np.max(np.abs(difference - derivative)) < 1e-5 * np.max(np.abs(derivative))
+    assert np.max(np.abs(problem.softness_slope(z))) > 1e-3 * np.max(np.abs(derivative))
