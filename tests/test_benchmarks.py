@@ -27,6 +27,7 @@ OUTPUTS = {
     "bench_interface": ["interface_quick.json", "interface_quick.md"],
     "bench_release": ["release_quick.json", "release_quick.md"],
     "continuum_cost": ["continuum_cost_quick.json", "continuum_cost_quick.md"],
+    "finite_strain": ["finite_strain_quick.json", "finite_strain_quick.md"],
     "moved": ["moved_quick.csv", "moved_quick.md"],
     "job_overhead": ["job_overhead_quick.json", "job_overhead_quick.md"],
     "bench_scaling": ["scaling_quick.json", "scaling_quick.md", "scaling_quick.png",

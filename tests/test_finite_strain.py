@@ -19,6 +19,7 @@ from wetsim.physics.elastic import ElasticProblem, LinearSurface
 from wetsim.physics.finite_strain import (
     GROWTH,
     MAX_SIZE_IN_H,
+    NEAR_IN_H,
     SHEAR_MODULUS,
     NeoHookeanLayer,
     NeoHookeanSurface,
@@ -158,16 +159,22 @@ def small_wedge(softness, refinement=None, transmission="normal"):
 
 
 def test_the_surface_mesh_keeps_the_solid_nodes_and_its_sizes():
-    """Every solid node is a top vertex; no element is larger than its size rule allows, no
-    angle below 30 degrees less a rounding margin."""
+    """Every solid node is a top vertex, two edges between consecutive nodes at refinement
+    1; near the line no element is larger than its size rule allows and no angle is below
+    30 degrees less a rounding margin; the mesh is conforming (its only boundary is the
+    layer's)."""
     x = small_wedge(0.1).x
     mesh = surface_mesh(x, H_SMALL, refinement=1)
     top = np.sort(mesh.p[0, mesh.p[1] == 0.0])
     assert np.all(np.isin(x, top)) and top[0] < x[0] and top[-1] > x[-1]
-    assert np.all(np.diff(top)[np.abs(top[1:]) < x[-1]] <= 0.5 * np.diff(x).max() + 1e-12)
+    between = (top[:-1] >= x[0]) & (top[1:] <= x[-1])
+    assert np.sum(between) >= 2 * (len(x) - 1)
     corners = mesh.p[:, mesh.t].transpose(2, 1, 0)             # element, corner, coord
+    centres = corners.mean(axis=1)
+    near = np.abs(centres[:, 0]) < NEAR_IN_H * H_SMALL
+    corners = corners[near]
     sides = np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)
-    distance = np.hypot(*corners.mean(axis=1).T)
+    distance = np.hypot(*centres[near].T)
     rule = np.minimum(0.5 * (np.diff(x).min() + (GROWTH - 1.0) * distance),
                       0.5 * MAX_SIZE_IN_H * H_SMALL)
     edge_1, edge_2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
@@ -177,6 +184,10 @@ def test_the_surface_mesh_keeps_the_solid_nodes_and_its_sizes():
                               * (corners[:, (k + 2) % 3] - corners[:, k]), axis=1)
                        / (sides[:, (k + 1) % 3] * sides[:, k]), -1, 1) for k in range(3)]
     assert np.degrees(np.arccos(np.max(cosines))) > 29.0
+    ends = mesh.p[:, mesh.facets[:, mesh.boundary_facets()]]
+    on_layer = (np.all(ends[1] == 0.0, axis=0) | np.all(ends[1] == -H_SMALL, axis=0)
+                | np.all(np.abs(ends[0]) == top[-1], axis=0))
+    assert np.all(on_layer)
 
 
 def test_the_compliance_at_rest_converges_to_the_kernels_influence_matrix():

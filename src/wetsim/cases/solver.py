@@ -553,7 +553,10 @@ def solve_dft_elastic(case, deadline=None, progress=None):
         values.update(compared)
         profiles.update(continuum_profile)
         notes += [note] if note else []
-    notes[:0] = _material_notes(case, problem, gradient, traction)
+    if case.substrate.elasticity == "neo_hookean":
+        values["max_stretch"] = problem.solid.response.largest_stretch(traction.T.ravel(),
+                                                                       case.softness)
+    notes[:0] = _material_notes(case, gradient, values.get("max_stretch"))
     warning = "; ".join(notes)
     return CaseResult(case, values, converged=status == "converged",
                       residual=solution.residual, iterations=solution.iterations,
@@ -561,13 +564,12 @@ def solve_dft_elastic(case, deadline=None, progress=None):
                       profiles=profiles, status=status, reason=reason, warning=warning)
 
 
-def _material_notes(case, problem, gradient, traction):
+def _material_notes(case, gradient, stretch):
     """Where the solid's model stops describing the material, in words: the linear layer
     beyond ``LINEAR_ELASTICITY_LIMIT`` in ``|du/dx|``, the neo-Hookean one beyond
-    ``NEO_HOOKEAN_STRETCH_LIMIT`` in its largest principal stretch under the solution's
-    ``traction`` (a gel stiffens there)."""
+    ``NEO_HOOKEAN_STRETCH_LIMIT`` in its largest principal ``stretch`` (a gel stiffens
+    there)."""
     if case.substrate.elasticity == "neo_hookean":
-        stretch = problem.solid.response.largest_stretch(traction.T.ravel(), case.softness)
         if stretch > NEO_HOOKEAN_STRETCH_LIMIT:
             return [f"beyond neo-Hookean elasticity: largest principal stretch {stretch:.3g} "
                     f"> {NEO_HOOKEAN_STRETCH_LIMIT:g} in the solid"]

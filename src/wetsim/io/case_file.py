@@ -24,6 +24,7 @@ Contract of a case file (later solvers extend it, never break it):
   solid, ``x_solid``, ``u_x``, ``u_z``, ``t_x``, ``t_z`` on ``solid``; a coupled wedge
   adds the continuum ridge of its tensions and net force ``u_z_continuum`` on ``solid``
   and its distance to it, ``continuum_mismatch_10a`` and ``_50a`` (docs/theory.md 4.7);
+  a case on the neo-Hookean layer adds its largest principal stretch ``max_stretch``;
 * a continuum case (``model`` continuum) has the faces' tilts and the angles on chords
   of ``measure_distance``, the ridge height with their Richardson estimates, the pull's
   angle ``pull_angle``, the bulk force, and ``x_solid``, ``u_x``, ``u_z`` on ``solid``;
@@ -163,6 +164,8 @@ METADATA = {
                                 "docs/theory.md (M4b))"),
     "max_displacement_gradient": ("1", "largest |du_x/dx|, |du_z/dx| on the surface: linear "
                                   "elasticity assumes it small"),
+    "max_stretch": ("1", "neo-Hookean solid: largest principal stretch in the layer at the "
+                         "finite elements' quadrature points (docs/theory.md 3.5)"),
     **{f"continuum_mismatch_{d:g}a": (
         "1", f"dft wedge: largest |u_z - u_z of the continuum ridge| at least {d:g} a from "
              f"the line, the continuum ridge of the same tensions and net force on the same "

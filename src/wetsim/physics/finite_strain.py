@@ -46,6 +46,10 @@ MARGIN_IN_H = 2.0
 MIN_ANGLE = 30.0
 REFINEMENT = 1
 MESH_PASSES = 20
+#: Beyond NEAR_IN_H thicknesses from the line the layer is a tensor mesh whose columns are at
+#: most FAR_ASPECT times wider than its rows.
+NEAR_IN_H = 2.0
+FAR_ASPECT = 4.0
 #: :class:`NeoHookeanSurface`: Newton on the layer stops when its step is below this
 #: fraction of the largest displacement; a stale tangent is refreshed when a step is not
 #: half the last, and the solve gives up after MAX_ITERATIONS steps.
@@ -85,50 +89,101 @@ def layer_mesh(thickness, half_width, tip_size, growth=1.25, max_size=None):
 
 
 def surface_mesh(x_nodes, thickness, refinement=REFINEMENT, margin=None):
-    """A quality triangle mesh of the layer ``[-L, L] x [-thickness, 0]`` whose top vertices
-    include the solid nodes ``x_nodes`` (increasing, the line at 0), graded from them.
+    """A triangle mesh of the layer ``[-L, L] x [-thickness, 0]`` whose top vertices include
+    the solid nodes ``x_nodes`` (increasing, the line at 0), graded from them.
 
-    At ``refinement`` r the top holds 2^r edges between consecutive nodes (more where
-    they are longer than the largest element); inside, an element's area is at most that
-    of the equilateral triangle of side ``spacing + (GROWTH - 1) d / 2^r`` (``spacing``
-    the top's least edge, ``d`` the distance from the line), capped at ``MAX_SIZE_IN_H /
-    2^r`` thicknesses, by Shewchuk's Triangle (constrained Delaunay refinement).  ``L``
-    is the last node's distance plus ``margin`` (``MARGIN_IN_H`` thicknesses).
+    At ``refinement`` r the top holds 2^r edges between consecutive nodes, none longer than
+    the largest element ``MAX_SIZE_IN_H / 2^r`` thicknesses near the line.  Within
+    ``NEAR_IN_H`` thicknesses of it a quality mesh by Shewchuk's Triangle (constrained
+    Delaunay refinement, no boundary vertex added), each element's area at most that of
+    the equilateral triangle of side ``spacing + (GROWTH - 1) d / 2^r`` (``spacing`` the
+    top's least edge, ``d`` the distance from the line), capped at the largest element.
+    Beyond, where the field varies along the layer on the scale of the nodes' spacing, a
+    tensor mesh: columns at the top's vertices (edges at most ``FAR_ASPECT`` times the
+    largest element), rows of the largest element's height, each rectangle cut in two.
+    ``L`` is the last node's distance plus ``margin`` (``MARGIN_IN_H`` thicknesses).
     """
     x_nodes = np.asarray(x_nodes, dtype=float)
     division = 2 ** int(refinement)
     growth = 1.0 + (GROWTH - 1.0) / division
-    max_size = MAX_SIZE_IN_H * thickness / division
+    largest = MAX_SIZE_IN_H * thickness / division
     margin = MARGIN_IN_H * thickness if margin is None else margin
     if not (thickness > 0 and refinement >= 0 and margin > 0
             and np.all(np.diff(x_nodes) > 0)):
         raise ValueError("thickness, margin > 0, refinement >= 0, increasing nodes")
-    spacing = float(np.min(np.diff(x_nodes))) / division
     half_width = float(np.max(np.abs(x_nodes))) + margin
     shares = np.arange(division) / division
     top = np.concatenate([[-half_width],
                           (x_nodes[:-1, None] + shares * np.diff(x_nodes)[:, None]).ravel(),
                           x_nodes[-1:], [half_width]])
-    n = len(top)
-    vertices = np.vstack([np.column_stack([top, np.zeros(n)]),
-                          [[half_width, -thickness], [-half_width, -thickness]]])
-    segments = np.array([[k, k + 1] for k in range(n + 1)] + [[n + 1, 0]])
+    near = NEAR_IN_H * thickness
+    right = top[min(np.searchsorted(top, near), len(top) - 1)]
+    left = top[max(np.searchsorted(top, -near, side="right") - 1, 0)]
+    rows = -np.linspace(0.0, thickness, int(np.ceil(thickness / largest)) + 1)
+    points, triangles, sides = _near_mesh(_cut(top[(top >= left) & (top <= right)], largest),
+                                          rows, largest, growth)
+    for far, side in ((_cut(top[top >= right], FAR_ASPECT * largest), sides[0]),
+                      (_cut(top[top <= left][::-1], FAR_ASPECT * largest), sides[1])):
+        points, triangles = _tensor_mesh(far, rows, side, points, triangles)
+    return skfem.MeshTri(np.ascontiguousarray(points.T), np.ascontiguousarray(triangles.T))
+
+
+def _cut(positions, longest):
+    """The increasing (or decreasing) ``positions`` with every gap longer than ``longest``
+    cut into equal parts no longer than it."""
+    parts = np.maximum(np.ceil(np.abs(np.diff(positions)) / longest).astype(int), 1)
+    pieces = [start + np.arange(n) / n * (end - start)
+              for start, end, n in zip(positions[:-1], positions[1:], parts)]
+    return np.concatenate(pieces + [positions[-1:]])
+
+
+def _near_mesh(top, rows, largest, growth):
+    """``(points, triangles, sides)``: Triangle's graded mesh of ``[top[0], top[-1]] x
+    [rows[-1], 0]`` with the vertices ``top`` on its top, ``rows`` on its two sides and the
+    bottom cut at ``largest``; ``sides`` the indices of the right and the left side's
+    vertices, from the top down."""
+    m, n = len(top), len(rows)
+    bottom = _cut(np.array([top[-1], top[0]]), largest)[1:-1]
+    vertices = np.vstack([np.column_stack([top, np.zeros(m)]),
+                          np.column_stack([np.full(n - 1, top[-1]), rows[1:]]),
+                          np.column_stack([bottom, np.full(len(bottom), rows[-1])]),
+                          np.column_stack([np.full(n - 1, top[0]), rows[:0:-1]])])
+    count = len(vertices)
+    segments = np.column_stack([np.arange(count), (np.arange(count) + 1) % count])
+    right = np.concatenate([[m - 1], m + np.arange(n - 1)])
+    left = np.concatenate([[0], count - 1 - np.arange(n - 1)])
+    spacing = float(np.min(np.abs(np.diff(top))))
     mesh = triangle.triangulate({"vertices": vertices, "segments": segments},
-                                f"pq{MIN_ANGLE:g}a{_equilateral_area(max_size):.17g}")
+                                f"pYq{MIN_ANGLE:g}a{_equilateral_area(largest):.17g}")
     for _ in range(MESH_PASSES):
         corners = mesh["vertices"][mesh["triangles"]]
         edge_1, edge_2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
         area = 0.5 * np.abs(edge_1[:, 0] * edge_2[:, 1] - edge_1[:, 1] * edge_2[:, 0])
         distance = np.hypot(*corners.mean(axis=1).T)
-        target = _equilateral_area(np.minimum(spacing + (growth - 1.0) * distance, max_size))
+        target = _equilateral_area(np.minimum(spacing + (growth - 1.0) * distance, largest))
         if np.all(area <= target):
             break
         mesh["triangle_max_area"] = np.where(area > target, target, -1.0)
-        mesh = triangle.triangulate(mesh, f"rpq{MIN_ANGLE:g}a")
+        mesh = triangle.triangulate(mesh, f"rpYq{MIN_ANGLE:g}a")
     else:
         raise RuntimeError(f"the layer's mesh meets its sizes in no {MESH_PASSES} passes")
-    return skfem.MeshTri(np.ascontiguousarray(mesh["vertices"].T),
-                         np.ascontiguousarray(mesh["triangles"].T))
+    return mesh["vertices"], mesh["triangles"].astype(np.int64), (right, left)
+
+
+def _tensor_mesh(columns, rows, first, points, triangles):
+    """``points`` and ``triangles`` with the tensor mesh of ``columns x rows`` added, its
+    first column's vertices those of the indices ``first`` (top down) already there."""
+    if len(columns) < 2:
+        return points, triangles
+    n = len(rows)
+    grid = np.empty((len(columns), n), dtype=np.int64)
+    grid[0] = first
+    grid[1:] = len(points) + np.arange((len(columns) - 1) * n).reshape(-1, n)
+    added = np.column_stack([np.repeat(columns[1:], n), np.tile(rows, len(columns) - 1)])
+    a, b = grid[:-1, :-1].ravel(), grid[1:, :-1].ravel()        # top corners of each cell
+    c, d = grid[1:, 1:].ravel(), grid[:-1, 1:].ravel()          # bottom corners
+    cells = np.vstack([np.column_stack([a, d, c]), np.column_stack([a, c, b])])
+    return np.vstack([points, added]), np.vstack([triangles, cells])
 
 
 def _equilateral_area(side):
