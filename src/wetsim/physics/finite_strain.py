@@ -50,11 +50,17 @@ MESH_PASSES = 20
 #: most FAR_ASPECT times wider than its rows.
 NEAR_IN_H = 2.0
 FAR_ASPECT = 4.0
-#: :class:`NeoHookeanSurface`: Newton on the layer stops when its step is below this
-#: fraction of the largest displacement; a stale tangent is refreshed when a step is not
-#: half the last, and the solve gives up after MAX_ITERATIONS steps.
+#: :class:`NeoHookeanSurface`: Newton on the layer stops when its step of the displacement
+#: is below TOLERANCE of the largest displacement, or below ROUND_OFF of it and no longer
+#: halving (the assembly's round-off: on elements of 100 a the forces cancel to about
+#: 1e-12 of the displacement); a stale tangent is refreshed when a step is not half the
+#: last; the solve gives up after MAX_ITERATIONS steps or where two steps on a fresh tangent
+#: grow, and then goes through the tractions halfway from the last state's, at most
+#: BISECTIONS times.
 TOLERANCE = 1e-12
+ROUND_OFF = 1e-10
 MAX_ITERATIONS = 40
+BISECTIONS = 2
 
 
 def graded_positions(extent, tip_size, growth, max_size):
@@ -413,9 +419,10 @@ class NeoHookeanSurface:
                                     for comp in (0, 1)])      # the nodes' u_x, u_z
         if np.any(self.read < 0):
             raise RuntimeError("a solid node is held by the layer's boundary")
+        self.moves = position[np.intersect1d(layer.displacement_dofs, free)]  # u among free
         self.n_dofs = layer.basis.N
         self._state = layer.rest_state()
-        self._key = np.zeros(2 * len(x)).tobytes()
+        self._T = np.zeros(2 * len(x))     # the tractions of the last state
         self._factor = None            # (state, LU) of a tangent
         self._compliance = None        # (key, matrix)
 
@@ -425,27 +432,46 @@ class NeoHookeanSurface:
         matrix = self.layer.tangent(state)[free][:, free].tocsc()
         self._factor = (state.copy(), scipy.sparse.linalg.splu(matrix))
 
-    def _solved(self, T):
+    def _solved(self, T, depth=0):
         """The layer's state under the nodal tractions ``T`` (units of E), or None where
-        Newton does not converge (a state that the coupled solver backtracks from)."""
-        key = T.tobytes()
-        if key == self._key:
+        Newton does not converge (a state that the coupled solver backtracks from).  From
+        the last state; where Newton fails from there, through the tractions halfway, at
+        most ``BISECTIONS`` times."""
+        if np.array_equal(T, self._T):
             return self._state
+        state = self._newton(self._state.copy(), self.load @ T)
+        if state is None:
+            self._factor = None          # a tangent of a diverging iterate
+        if state is None and depth < BISECTIONS:
+            if self._solved(0.5 * (self._T + T), depth + 1) is None:
+                return None
+            return self._solved(T, depth + 1)
+        if state is not None:
+            self._state, self._T = state, T.copy()
+        return state
+
+    def _newton(self, state, force):
+        """Newton on (S1) under the nodal ``force`` from ``state`` (changed in place): the
+        solved state, or None where it does not converge or twice takes a step on a fresh
+        tangent that is larger than the last."""
         free = self.layer.free
-        force = self.load @ T
-        state = self._state.copy()
         last = np.inf
+        growing = 0
         for _ in range(MAX_ITERATIONS):
-            if self._factor is None:
+            fresh = self._factor is None
+            if fresh:
                 self._refresh(state)
             step = self._factor[1].solve(self.layer.internal_forces(state)[free] - force)
             if not np.all(np.isfinite(step)):
                 return None
             state[free] -= step
-            size = float(np.max(np.abs(step)))
-            if size <= TOLERANCE * max(float(np.max(np.abs(state[free][self.read]))), 1e-300):
-                self._state, self._key = state, key
+            size = float(np.max(np.abs(step[self.moves])))
+            scale = max(float(np.max(np.abs(state[free][self.moves]))), 1e-300)
+            if size <= TOLERANCE * scale or (size <= ROUND_OFF * scale and size > 0.5 * last):
                 return state
+            growing += fresh and size > last
+            if growing >= 2:
+                return None
             if size > 0.5 * last:
                 self._factor = None      # converging slowly on a stale tangent
             last = size
