@@ -14,6 +14,7 @@ on a layer of 10 a, the fast preset over 100 a).
 """
 
 import math
+import os
 import time
 
 from benchmarks.harness import (
@@ -66,6 +67,7 @@ def main():
     else:
         grid = [(t, s) for t in args.transmissions for s in args.softness]
         h_over_a, resolution = 1000.0, args.preset
+    load_before = list(os.getloadavg())
     busy_before = cpu_busy_fraction()
     started = timestamp()
     rows = []
@@ -84,7 +86,9 @@ def main():
                                        for name, value in row["departure"].items()}
         rows.append(row)
     busy_after = cpu_busy_fraction()
-    record = {"machine": machine(), "started": started, "finished": timestamp(),
+    record = {"benchmark": "finite_strain", "timestamp": started, "machine": machine(),
+              "load_average_at_start": load_before, "busy_fraction_before": busy_before,
+              "busy_fraction_after": busy_after, "finished": timestamp(),
               "h_over_a": h_over_a, "resolution": resolution, "cases": rows}
     header = ["transmission", "softness", "law", "status", "wall time (s)", "theta_L",
               "theta_S", "theta_S at corner", "theta_S error", "max |du/dx|",
@@ -104,7 +108,7 @@ def main():
     report = "\n".join([
         "# Finite strain: the neo-Hookean layer against the linear one",
         "",
-        machine_line(record) + f" From {started} to {record['finished']}.",
+        machine_line(record) + f" Finished {record['finished']}.",
         *busy_lines(busy_before, busy_after),
         "",
         f"h/a {h_over_a:g}, resolution {resolution}; each case's wall time includes its "
