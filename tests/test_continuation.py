@@ -50,6 +50,10 @@ class FoldingProblem:
     def jacobian(self, z):
         return np.diag([1.0, 1.0 / self.softness, 1.0 / self.softness - load_slope(z[2])])
 
+    def softness_slope(self, z):
+        """``load`` does not depend on the softness (a linear layer's ``G t`` neither)."""
+        return 0.0
+
 
 def branch_root(softness, low, high):
     return brentq(lambda u: u - softness * load(u), low, high, xtol=1e-14)
