@@ -884,6 +884,12 @@ class Solver:
     sources: tuple
 
 
+#: The modules of the coupled wedge on the linear layer (the neo-Hookean one adds its own).
+ELASTIC_WEDGE_SOURCES = ("wetsim.physics.elastic", "wetsim.numerics.continuation",
+                         "wetsim.kernels.layer", "wetsim.physics.transmission",
+                         "wetsim.physics.interface", "wetsim.physics.stress",
+                         "wetsim.numerics.geometry", "wetsim.cases.resolution",
+                         "wetsim.physics.continuum", "wetsim.physics.corner")
 #: The one registry of solvers: which function solves a case (:func:`solver_name`) and which
 #: source its code hash covers.
 SOLVERS = {
@@ -896,19 +902,9 @@ SOLVERS = {
     "dft_rigid": Solver(lambda case, deadline, progress: solve_dft_rigid(case, deadline),
                         ("wetsim.physics.rigid_wedge", "wetsim.physics.stress",
                          "wetsim.numerics.geometry", "wetsim.cases.resolution")),
-    "dft_elastic": Solver(solve_dft_elastic,
-                          ("wetsim.physics.elastic", "wetsim.numerics.continuation",
-                           "wetsim.kernels.layer", "wetsim.physics.transmission",
-                           "wetsim.physics.interface", "wetsim.physics.stress",
-                           "wetsim.numerics.geometry", "wetsim.cases.resolution",
-                           "wetsim.physics.continuum", "wetsim.physics.corner")),
+    "dft_elastic": Solver(solve_dft_elastic, ELASTIC_WEDGE_SOURCES),
     "dft_elastic_neo_hookean": Solver(solve_dft_elastic,
-                                      ("wetsim.physics.elastic", "wetsim.physics.finite_strain",
-                                       "wetsim.numerics.continuation", "wetsim.kernels.layer",
-                                       "wetsim.physics.transmission", "wetsim.physics.interface",
-                                       "wetsim.physics.stress", "wetsim.numerics.geometry",
-                                       "wetsim.cases.resolution", "wetsim.physics.continuum",
-                                       "wetsim.physics.corner")),
+                                      (*ELASTIC_WEDGE_SOURCES, "wetsim.physics.finite_strain")),
     "dft_lens": Solver(lambda case, deadline, progress: solve_dft_lens(case, deadline),
                        ("wetsim.physics.lens", "wetsim.numerics.assembly",
                         "wetsim.physics.interface", "wetsim.physics.stress",
